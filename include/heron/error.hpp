@@ -1,0 +1,38 @@
+// Input errors: every rejection of a case names where (file:line:columns for
+// a card deck, file: key.path for TOML), what was expected and what was found.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace heron {
+
+class InputError : public std::runtime_error {
+ public:
+  // `message` is the complete, one-line (or, for several violations,
+  // one-line-each) text shown to the user.
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+// "<where>: <subject>: expected <expected>, found <found>"
+std::string FormatInputError(const std::string& where, const std::string& subject,
+                             const std::string& expected, const std::string& found);
+
+[[noreturn]] void ThrowInputError(const std::string& where, const std::string& subject,
+                                  const std::string& expected, const std::string& found);
+
+// Collects violations, then throws them as one InputError (one per line).
+class ErrorList {
+ public:
+  void Add(const std::string& where, const std::string& subject, const std::string& expected,
+           const std::string& found);
+  void AddMessage(const std::string& message) { messages_.push_back(message); }
+  bool empty() const { return messages_.empty(); }
+  void ThrowIfAny() const;
+
+ private:
+  std::vector<std::string> messages_;
+};
+
+}  // namespace heron

@@ -1,0 +1,65 @@
+// Phase II driver: the sound of every rotor at every observer, in parallel.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "heron/rotor_case.hpp"
+
+namespace heron {
+
+enum class Mode { kExact, kHeron1 };
+const char* ToString(Mode mode);
+bool FromString(const std::string& text, Mode& mode);
+
+struct RunOptions {
+  Mode mode = Mode::kExact;
+  bool as_printed = false;   // heron1 only: emulate the two 1969 defects
+  int harmonics = 10;        // exact mode: blade-passage harmonics reported
+  int threads = 0;           // 0: all cores
+  int samples = 0;           // exact mode: source-time samples per revolution, 0 = automatic
+};
+
+// Harmonics of one rotor (or one coherent group of rotors) at all observers.
+// Arrays are observer-major: index [j * num_harmonics + (k - 1)].
+struct RotorSpectra {
+  std::string label;               // "1", "2", or "1+3" for a group
+  std::vector<int> members;        // 0-based rotor indices
+  double blade_passage_hz = 0.0;   // B Omega / 2 pi
+  int num_harmonics = 0;
+  std::vector<double> frequency_hz;  // Doppler-shifted, heard by a fixed observer
+  std::vector<double> p_cos_pa;      // C_k, Pa (signed)
+  std::vector<double> p_sin_pa;      // S_k, Pa (signed)
+  std::vector<double> retarded_hub;  // [j * 3 + i], m; of the first member
+  std::vector<double> hub_mach;      // M0 toward the observer, per observer
+
+  double Amplitude(int j, int k) const;  // hypot(C, S), Pa (peak)
+  double SplDb(int j, int k) const;      // dB re 20 uPa, rms
+};
+
+struct ConvergenceSummary {
+  std::string criterion;  // one line, printed per run
+  int samples_min = 0;    // exact: source samples per revolution used (min, max)
+  int samples_max = 0;
+  double max_change_db = 0.0;  // largest level change between the two finest estimates
+};
+
+struct Footprint {
+  Mode mode = Mode::kExact;
+  bool as_printed = false;
+  std::vector<RotorSpectra> rotors;  // one per rotor, input order
+  std::vector<RotorSpectra> groups;  // coherent combinations of >= 2 rotors
+  ConvergenceSummary convergence;
+  int threads = 1;
+  double wall_seconds = 0.0;
+};
+
+// Runs Phase I once and Phase II over all observers. Throws InputError when
+// the case is outside the model (observer too near a source, source Mach
+// number toward an observer >= 0.95, emission time not found).
+Footprint EvaluateFootprint(const RotorCase& rotor_case, const RunOptions& options);
+
+// SPL of a peak harmonic amplitude: 20 log10(P / sqrt(2) / 20 uPa).
+double SplFromAmplitude(double amplitude_pa);
+
+}  // namespace heron
