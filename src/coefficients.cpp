@@ -1,0 +1,93 @@
+#include "heron/coefficients.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "heron/units.hpp"
+
+namespace heron {
+
+namespace {
+
+// List items 6-7: a_0 = (1/M) sum w_m, a_k = (2/M) sum w_m cos((m-1) 2 pi k / M),
+// b_k likewise with sin, k = 1..K, kept as the program does even for k >= M/2.
+AzimuthSeries Analyse(const std::vector<double>& w, int K) {
+  const int M = static_cast<int>(w.size());
+  AzimuthSeries s;
+  s.cos.assign(K + 1, 0.0);
+  s.sin.assign(K + 1, 0.0);
+  for (int k = 0; k <= K; ++k) {
+    double c = 0.0, d = 0.0;
+    for (int m = 0; m < M; ++m) {
+      const double arg = 2.0 * kPi * static_cast<double>((static_cast<long>(k) * m) % M) / M;
+      c += w[m] * std::cos(arg);
+      d += w[m] * std::sin(arg);
+    }
+    s.cos[k] = (k == 0 ? 1.0 : 2.0) * c / M;
+    s.sin[k] = (k == 0 ? 0.0 : 2.0 * d / M);
+  }
+  return s;
+}
+
+}  // namespace
+
+Heron1Coefficients ComputeHeron1Coefficients(const Rotor& rotor, Geometry geometry) {
+  const Heron1Discretisation& d = rotor.heron1;
+  Heron1Coefficients out;
+  out.KX = std::max({d.KSX, d.K1, d.K2}) + 1;
+  out.KF = d.KSF + 1;
+  const int M = d.M;
+  const std::vector<StationModel> models = BuildStationModels(rotor);
+  for (const StationModel& model : models) {
+    std::vector<double> samples[6];
+    for (auto& s : samples) s.resize(M);
+    for (int m = 0; m < M; ++m) {
+      // Azimuth station m sits at psi = (m-1) 2 pi / M (1-based m); blade
+      // quantities are functions of the blade's own azimuth.
+      const double psi = 2.0 * kPi * m / M;
+      BladeElementJets e;
+      e.psi = Constant(psi);
+      e.beta = Constant(rotor.beta(psi));
+      e.zeta = Constant(rotor.zeta(psi));
+      e.eta_N = Constant(model.eta_N(psi));
+      e.eta_T = Constant(model.eta_T(psi));
+      e.beta_prime = Constant(e.beta.v + std::atan(model.slope_N(psi)));
+      e.zeta_prime = Constant(e.zeta.v + std::atan(model.slope_T(psi)));
+      e.F_N = Constant(model.F_N(psi));
+      e.F_T = Constant(model.F_T(psi));
+      const ShaftState s = ShaftAxes(rotor, model.r, e, geometry);
+      for (int i = 0; i < 3; ++i) {
+        samples[i][m] = s.x[i].v;
+        samples[3 + i][m] = s.F[i].v;
+      }
+    }
+    Heron1Station st;
+    st.r = model.r;
+    for (int i = 0; i < 3; ++i) {
+      st.x[i] = Analyse(samples[i], out.KX);
+      st.F[i] = Analyse(samples[3 + i], out.KF);
+    }
+    out.stations.push_back(std::move(st));
+  }
+  return out;
+}
+
+SourceState EvaluateHeron1Source(const Rotor& rotor, const Heron1Coefficients& coefficients,
+                                 int n, double psi_b, double tau, int kx, int kf) {
+  const Heron1Station& st = coefficients.stations[n];
+  const double psi = psi_b + rotor.omega * tau;
+  ShaftState s;
+  for (int i = 0; i < 3; ++i) {
+    s.x[i] = SeriesJet(st.x[i], psi, rotor.omega, kx);
+    s.F[i] = SeriesJet(st.F[i], psi, rotor.omega, kf);
+  }
+  return ShaftToFixed(rotor, tau, s);
+}
+
+void Heron1Position(const Rotor& rotor, const Heron1Coefficients& coefficients, int n,
+                    double psi_b, double tau, int kk, double y[3]) {
+  const SourceState s = EvaluateHeron1Source(rotor, coefficients, n, psi_b, tau, kk, 0);
+  for (int i = 0; i < 3; ++i) y[i] = s.y[i];
+}
+
+}  // namespace heron

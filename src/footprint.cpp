@@ -1,8 +1,21 @@
 #include "heron/footprint.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
+#include "heron/acoustics.hpp"
+#include "heron/coefficients.hpp"
+#include "heron/error.hpp"
+#include "heron/kinematics.hpp"
+#include "heron/source_table.hpp"
 #include "heron/units.hpp"
 
 namespace heron {
@@ -26,8 +39,298 @@ double RotorSpectra::Amplitude(int j, int k) const {
 
 double RotorSpectra::SplDb(int j, int k) const { return SplFromAmplitude(Amplitude(j, k)); }
 
-Footprint EvaluateFootprint(const RotorCase&, const RunOptions&) {
-  throw std::logic_error("EvaluateFootprint: engine under construction");  // TEMPORARY STUB
+namespace {
+
+// Convergence of exact mode: a reported level may move by at most this much
+// when the number of samples is halved, for every harmonic within
+// kLevelWindowDb of the strongest one at that observer (far weaker harmonics
+// carry no weight in any level people use, and their relative error is
+// limited by rounding, not by the quadrature).
+constexpr double kConvergenceDb = 0.001;
+constexpr double kLevelWindowDb = 60.0;
+constexpr int kRefinements = 4;  // the table holds 2^4 times the first estimate's samples
+constexpr int kMaxRetardedNodes = 4096;
+
+// The largest level change between two estimates of the same harmonics.
+double LevelChange(const double* C, const double* S, const double* C2, const double* S2, int K) {
+  double lmax = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < K; ++k) lmax = std::max(lmax, SplFromAmplitude(std::hypot(C[k], S[k])));
+  double change = 0.0;
+  for (int k = 0; k < K; ++k) {
+    const double l1 = SplFromAmplitude(std::hypot(C[k], S[k]));
+    if (l1 < lmax - kLevelWindowDb) continue;
+    const double l2 = SplFromAmplitude(std::hypot(C2[k], S2[k]));
+    change = std::max(change, std::abs(l1 - l2));
+  }
+  return change;
+}
+
+int NextPowerOfTwo(int n) {
+  int p = 1;
+  while (p < n) p *= 2;
+  return p;
+}
+
+// Everything Phase I prepares for one rotor; immutable during Phase II.
+struct RotorPhaseOne {
+  bool periodic = true;
+  int num_harmonics = 0;
+  std::vector<StationModel> stations;  // exact model
+  SourceTable table;                   // exact, periodic rotors
+  int first_stride = 1;
+  Heron1Coefficients coefficients;     // heron1 mode
+};
+
+struct ObserverOutcome {
+  KernelDiagnostics diagnostics;
+  double change_db = 0.0;
+  int samples = 0;
+};
+
+std::string FormatDouble(double v, const char* format = "%.4g") {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+
+// Turns the first kernel diagnostic (lowest observer, then rotor) into an
+// input error: the case asks for something outside the model.
+void CheckDiagnostics(const RotorCase& rc, const std::vector<ObserverOutcome>& outcomes) {
+  const int H = static_cast<int>(rc.rotors.size());
+  for (std::size_t j = 0; j < rc.observers.size(); ++j) {
+    for (int h = 0; h < H; ++h) {
+      const KernelDiagnostics& d = outcomes[j * H + h].diagnostics;
+      const Rotor& rotor = rc.rotors[h];
+      const std::string where = rc.observers[j].origin.empty() ? rc.source_name : rc.observers[j].origin;
+      const std::string who = "observer " + std::to_string(j + 1) + ", rotor " + std::to_string(h + 1);
+      if (d.emission_failed) {
+        ThrowInputError(where, who + ", station " + std::to_string(d.emission_failed_station + 1),
+                        "an emission time (retarded-time iteration converging)", "no convergence");
+      }
+      if (d.min_distance < 0.5 * rotor.radius) {
+        ThrowInputError(where, who + ", station " + std::to_string(d.min_distance_station + 1),
+                        "an observer at least 0.5 R = " + FormatDouble(0.5 * rotor.radius) +
+                            " m from every blade station (compact sources)",
+                        "a distance of " + FormatDouble(d.min_distance) + " m");
+      }
+      if (d.min_doppler <= 0.05) {
+        ThrowInputError(where, who + ", station " + std::to_string(d.min_doppler_station + 1),
+                        "a source Mach number toward the observer below 0.95 (the compact "
+                        "formulation fails as it approaches 1)",
+                        "M_r = " + FormatDouble(1.0 - d.min_doppler));
+      }
+      if (d.non_finite) {
+        ThrowInputError(where, who, "finite pressure harmonics", "a non-finite value");
+      }
+    }
+  }
+}
+
+RotorSpectra MakeSpectra(const Rotor& rotor, int h, int K, std::size_t J) {
+  RotorSpectra s;
+  s.label = std::to_string(h + 1);
+  s.members = {h};
+  s.blade_passage_hz = rotor.BladePassageFrequencyHz();
+  s.num_harmonics = K;
+  s.frequency_hz.assign(J * K, 0.0);
+  s.p_cos_pa.assign(J * K, 0.0);
+  s.p_sin_pa.assign(J * K, 0.0);
+  s.retarded_hub.assign(J * 3, 0.0);
+  s.hub_mach.assign(J, 0.0);
+  return s;
+}
+
+// Rotors with one blade-passage frequency (relative 1e-9) add coherently: their
+// observer-time windows coincide, so C and S add.
+std::vector<RotorSpectra> CombineGroups(const RotorCase& rc, const std::vector<RotorSpectra>& rotors) {
+  std::vector<RotorSpectra> groups;
+  const int H = static_cast<int>(rotors.size());
+  std::vector<bool> taken(H, false);
+  const std::size_t J = rc.observers.size();
+  for (int h = 0; h < H; ++h) {
+    if (taken[h]) continue;
+    std::vector<int> members = {h};
+    for (int g = h + 1; g < H; ++g) {
+      const double a = rotors[h].blade_passage_hz, b = rotors[g].blade_passage_hz;
+      if (!taken[g] && std::abs(a - b) <= 1e-9 * std::max(a, b)) members.push_back(g);
+    }
+    if (members.size() < 2) continue;
+    int K = rotors[h].num_harmonics;
+    for (int g : members) { taken[g] = true; K = std::min(K, rotors[g].num_harmonics); }
+    RotorSpectra sum = MakeSpectra(rc.rotors[h], h, K, J);
+    sum.members = members;
+    sum.label.clear();
+    for (int g : members) sum.label += (sum.label.empty() ? "" : "+") + std::to_string(g + 1);
+    const RotorSpectra& first = rotors[h];
+    for (std::size_t j = 0; j < J; ++j) {
+      for (int k = 0; k < K; ++k) {
+        double c = 0.0, s = 0.0;
+        for (int g : members) {
+          c += rotors[g].p_cos_pa[j * rotors[g].num_harmonics + k];
+          s += rotors[g].p_sin_pa[j * rotors[g].num_harmonics + k];
+        }
+        sum.p_cos_pa[j * K + k] = c;
+        sum.p_sin_pa[j * K + k] = s;
+        sum.frequency_hz[j * K + k] = first.frequency_hz[j * first.num_harmonics + k];
+      }
+      for (int i = 0; i < 3; ++i) sum.retarded_hub[j * 3 + i] = first.retarded_hub[j * 3 + i];
+      sum.hub_mach[j] = first.hub_mach[j];
+    }
+    groups.push_back(std::move(sum));
+  }
+  return groups;
+}
+
+}  // namespace
+
+Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
+  if (options.harmonics < 1) throw std::invalid_argument("harmonics must be >= 1");
+  if (options.as_printed && options.mode != Mode::kHeron1) {
+    throw std::invalid_argument("--as-printed applies to --mode heron1 only");
+  }
+  if (options.samples != 0 && (options.samples < 4 || options.samples % 2 != 0)) {
+    throw std::invalid_argument("--samples must be an even number >= 4");
+  }
+  if (options.mode == Mode::kHeron1) ValidateForHeron1(rc);
+  const auto start = std::chrono::steady_clock::now();
+  const Geometry geometry = options.as_printed ? Geometry::kAsPrinted1969 : Geometry::kCorrect;
+  const int H = static_cast<int>(rc.rotors.size());
+  const std::size_t J = rc.observers.size();
+
+  std::unique_ptr<tbb::global_control> limit;
+  if (options.threads > 0) {
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  options.threads);
+  }
+
+  // Phase I: computed once, read-only below.
+  std::vector<RotorPhaseOne> phase_one(H);
+  for (int h = 0; h < H; ++h) {
+    const Rotor& rotor = rc.rotors[h];
+    RotorPhaseOne& p1 = phase_one[h];
+    p1.periodic = IsPeriodic(rotor);
+    if (options.mode == Mode::kHeron1) {
+      p1.coefficients = ComputeHeron1Coefficients(rotor, geometry);
+      p1.num_harmonics = Heron1HarmonicCount(rotor.heron1.M, rotor.num_blades);
+      continue;
+    }
+    p1.num_harmonics = options.harmonics;
+    p1.stations = BuildStationModels(rotor);
+    if (!p1.periodic) continue;
+    if (options.samples > 0) {
+      p1.table = BuildSourceTable(rotor, options.samples, geometry);
+      p1.first_stride = 1;
+    } else {
+      // First estimate: four samples per period of the highest harmonic in the
+      // integrand (K B from the phase, plus the input harmonics), refined by
+      // halving the stride until converged.
+      const int bandwidth = options.harmonics * rotor.num_blades + HighestInputHarmonic(rotor) + 8;
+      const int first = std::max(64, NextPowerOfTwo(4 * bandwidth));
+      p1.first_stride = 1 << kRefinements;
+      p1.table = BuildSourceTable(rotor, first * p1.first_stride, geometry);
+    }
+  }
+
+  Footprint fp;
+  fp.mode = options.mode;
+  fp.as_printed = options.as_printed;
+  for (int h = 0; h < H; ++h) fp.rotors.push_back(MakeSpectra(rc.rotors[h], h, phase_one[h].num_harmonics, J));
+  std::vector<ObserverOutcome> outcomes(J * H);
+
+  // Phase II: each observer is computed by one task from read-only Phase I
+  // data into its own slots, so results do not depend on the thread count.
+  auto evaluate = [&](const tbb::blocked_range<std::size_t>& range) {
+    int kmax = 1, hist = 1;
+    for (int h = 0; h < H; ++h) {
+      kmax = std::max(kmax, phase_one[h].num_harmonics);
+      hist = std::max(hist, rc.rotors[h].heron1.M);
+    }
+    std::vector<double> C(kmax), S(kmax), C2(kmax), S2(kmax), history(hist);
+    std::vector<double> nodes, weights;
+    for (std::size_t j = range.begin(); j != range.end(); ++j) {
+      const Vec3& x0 = rc.observers[j].position;
+      for (int h = 0; h < H; ++h) {
+        const Rotor& rotor = rc.rotors[h];
+        const RotorPhaseOne& p1 = phase_one[h];
+        ObserverOutcome& out = outcomes[j * H + h];
+        const int K = p1.num_harmonics;
+        if (options.mode == Mode::kHeron1) {
+          Heron1Spectrum(rotor, p1.coefficients, rc.c0, x0, history, C.data(), S.data(), out.diagnostics);
+          out.samples = rotor.heron1.M / rotor.num_blades;
+        } else if (p1.periodic) {
+          for (int stride = p1.first_stride;; stride /= 2) {
+            out.diagnostics = KernelDiagnostics{};
+            SourceTimeSpectrum(rotor, p1.table, rc.c0, x0, stride, K, C.data(), S.data(), C2.data(),
+                               S2.data(), out.diagnostics);
+            out.change_db = LevelChange(C.data(), S.data(), C2.data(), S2.data(), K);
+            out.samples = p1.table.num_samples / stride;
+            if (out.change_db <= kConvergenceDb || stride == 1) break;
+          }
+        } else {
+          // Pitch or roll rates: the history is not periodic; Gauss-Legendre in
+          // observer time, doubled until converged.
+          const double T = 2.0 * kPi / (rotor.omega * rotor.num_blades);
+          const int first = options.samples > 0 ? options.samples : 64;
+          const int last = options.samples > 0 ? options.samples : kMaxRetardedNodes;
+          for (int count = first;; count *= 2) {
+            std::copy(C.begin(), C.begin() + K, C2.begin());
+            std::copy(S.begin(), S.begin() + K, S2.begin());
+            out.diagnostics = KernelDiagnostics{};
+            GaussLegendreNodes(T, count, nodes, weights);
+            RetardedTimeSpectrum(rotor, p1.stations, geometry, rc.c0, x0, nodes, weights, K,
+                                 C.data(), S.data(), out.diagnostics);
+            out.samples = count;
+            if (count == first) {
+              out.change_db = std::numeric_limits<double>::infinity();
+              if (count >= last) break;
+              continue;
+            }
+            out.change_db = LevelChange(C.data(), S.data(), C2.data(), S2.data(), K);
+            if (out.change_db <= kConvergenceDb || count >= last) break;
+          }
+        }
+        const HubRetardation hub = RetardHub(rotor, x0, rc.c0);
+        const double m0 = options.as_printed ? hub.mach_1969 : hub.mach;
+        RotorSpectra& spec = fp.rotors[h];
+        for (int k = 0; k < K; ++k) {
+          spec.p_cos_pa[j * K + k] = C[k];
+          spec.p_sin_pa[j * K + k] = S[k];
+          spec.frequency_hz[j * K + k] = (k + 1) * spec.blade_passage_hz / (1.0 - m0);
+        }
+        for (int i = 0; i < 3; ++i) spec.retarded_hub[j * 3 + i] = hub.retarded_hub[i];
+        spec.hub_mach[j] = m0;
+      }
+    }
+  };
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, J, 1), evaluate);
+  CheckDiagnostics(rc, outcomes);
+
+  fp.groups = CombineGroups(rc, fp.rotors);
+
+  ConvergenceSummary& cs = fp.convergence;
+  cs.samples_min = std::numeric_limits<int>::max();
+  for (const ObserverOutcome& o : outcomes) {
+    cs.samples_min = std::min(cs.samples_min, o.samples);
+    cs.samples_max = std::max(cs.samples_max, o.samples);
+    if (std::isfinite(o.change_db)) cs.max_change_db = std::max(cs.max_change_db, o.change_db);
+  }
+  if (outcomes.empty()) cs.samples_min = 0;
+  if (options.mode == Mode::kHeron1) {
+    cs.criterion = "heron1: 1969 discretisation, M/B samples per period (" +
+                   std::to_string(cs.samples_min) + ".." + std::to_string(cs.samples_max) +
+                   "), retarded time to 1e-5 s";
+    cs.max_change_db = 0.0;
+  } else {
+    cs.criterion = "exact: " + std::to_string(cs.samples_min) + ".." + std::to_string(cs.samples_max) +
+                   " samples per revolution; largest level change on halving them " +
+                   FormatDouble(cs.max_change_db, "%.2e") + " dB (criterion " +
+                   FormatDouble(kConvergenceDb, "%g") + " dB for harmonics within " +
+                   FormatDouble(kLevelWindowDb, "%g") + " dB of the strongest)";
+    if (cs.max_change_db > kConvergenceDb) cs.criterion += " NOT CONVERGED";
+  }
+  fp.threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  fp.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return fp;
 }
 
 }  // namespace heron

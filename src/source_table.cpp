@@ -1,0 +1,48 @@
+#include "heron/source_table.hpp"
+
+#include <algorithm>
+
+#include "heron/units.hpp"
+
+namespace heron {
+
+bool IsPeriodic(const Rotor& rotor) { return rotor.theta_dot == 0.0 && rotor.phi_dot == 0.0; }
+
+int HighestInputHarmonic(const Rotor& rotor) {
+  int k = std::max(rotor.beta.NumHarmonics(), rotor.zeta.NumHarmonics());
+  for (const BladeStation& s : rotor.stations) {
+    k = std::max({k, s.eta_N.NumHarmonics(), s.eta_T.NumHarmonics(), s.F_N.NumHarmonics(),
+                  s.F_T.NumHarmonics()});
+  }
+  return k;
+}
+
+SourceTable BuildSourceTable(const Rotor& rotor, int samples_per_revolution, Geometry geometry) {
+  const std::vector<StationModel> models = BuildStationModels(rotor);
+  SourceTable t;
+  t.num_stations = static_cast<int>(models.size());
+  t.num_samples = samples_per_revolution;
+  t.dtau = 2.0 * kPi / (rotor.omega * samples_per_revolution);
+  const std::size_t size = static_cast<std::size_t>(t.num_stations) * t.num_samples;
+  for (auto* column : {&t.yx, &t.yy, &t.yz, &t.vx, &t.vy, &t.vz, &t.ax, &t.ay, &t.az, &t.lx,
+                       &t.ly, &t.lz, &t.ldx, &t.ldy, &t.ldz}) {
+    column->resize(size);
+  }
+  for (int n = 0; n < t.num_stations; ++n) {
+    for (int j = 0; j < t.num_samples; ++j) {
+      const double tau = j * t.dtau;
+      const SourceState s = EvaluateExactSource(rotor, models[n], rotor.psi0, tau, geometry);
+      const std::size_t i = static_cast<std::size_t>(n) * t.num_samples + j;
+      t.yx[i] = s.y[0] - (rotor.hub_position[0] + rotor.hub_velocity[0] * tau);
+      t.yy[i] = s.y[1] - (rotor.hub_position[1] + rotor.hub_velocity[1] * tau);
+      t.yz[i] = s.y[2] - (rotor.hub_position[2] + rotor.hub_velocity[2] * tau);
+      t.vx[i] = s.v[0]; t.vy[i] = s.v[1]; t.vz[i] = s.v[2];
+      t.ax[i] = s.a[0]; t.ay[i] = s.a[1]; t.az[i] = s.a[2];
+      t.lx[i] = s.l[0]; t.ly[i] = s.l[1]; t.lz[i] = s.l[2];
+      t.ldx[i] = s.ldot[0]; t.ldy[i] = s.ldot[1]; t.ldz[i] = s.ldot[2];
+    }
+  }
+  return t;
+}
+
+}  // namespace heron

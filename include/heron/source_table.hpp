@@ -1,0 +1,38 @@
+// Phase I of exact mode: the kinematics and loads of every station of one
+// blade tabulated at N equally spaced source times over one revolution
+// (structure of arrays), shared read-only by every Phase II worker. With no
+// pitch or roll rate the motion relative to the hub repeats every revolution
+// and every blade repeats blade 0 one blade-passage period later, so one
+// blade's revolution holds all the source data of the rotor.
+#pragma once
+
+#include <vector>
+
+#include "heron/kinematics.hpp"
+#include "heron/rotor_case.hpp"
+
+namespace heron {
+
+struct SourceTable {
+  int num_stations = 0;
+  int num_samples = 0;   // N per revolution
+  double dtau = 0.0;     // 2 pi / (Omega N), s
+  // Each column has num_stations * num_samples entries, index [n * N + j],
+  // for source time tau_j = j dtau of blade 0.
+  std::vector<double> yx, yy, yz;     // position relative to the hub, m
+  std::vector<double> vx, vy, vz;     // velocity (hub motion included), m/s
+  std::vector<double> ax, ay, az;     // acceleration, m/s^2
+  std::vector<double> lx, ly, lz;     // force on the air, N
+  std::vector<double> ldx, ldy, ldz;  // its rate, N/s
+};
+
+SourceTable BuildSourceTable(const Rotor& rotor, int samples_per_revolution, Geometry geometry);
+
+// True when the blade motion relative to the hub is periodic (no pitch or
+// roll rate), which the source-time evaluation of exact mode requires.
+bool IsPeriodic(const Rotor& rotor);
+
+// Highest harmonic of blade azimuth in any input series of the rotor.
+int HighestInputHarmonic(const Rotor& rotor);
+
+}  // namespace heron
