@@ -1,6 +1,8 @@
 #include "heron/acoustics.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 namespace heron {
 
@@ -50,57 +52,158 @@ HubRetardation RetardHub(const Rotor& rotor, const Vec3& observer, double c0) {
   return h;
 }
 
+namespace {
+
+constexpr int kLanes = 8;  // samples processed together: one AVX-512 register of doubles
+
+// sin and cos by Cody-Waite reduction to |r| <= pi/4 and Taylor polynomials
+// (truncation below 1e-18 there), branch-free so that lane loops vectorise.
+inline void SinCosInline(double x, double& s, double& c) {
+  constexpr double kTwoOverPi = 0.636619772367581343076;
+  // pi/2 in three parts; the first two have 33 significant bits, so n times
+  // them is exact for |n| < 2^20.
+  constexpr double kPio2a = 1.57079632673412561417e+00;
+  constexpr double kPio2b = 6.07710050630396597660e-11;
+  constexpr double kPio2c = 2.02226624879595063154e-21;
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  const double shifted = x * kTwoOverPi + kRound;
+  const double n = shifted - kRound;
+  std::int64_t bits;
+  std::memcpy(&bits, &shifted, sizeof bits);  // the low bits of the mantissa hold n
+  const double r = ((x - n * kPio2a) - n * kPio2b) - n * kPio2c;
+  const double r2 = r * r;
+  // 1/n! for the Taylor series of sin (odd) and cos (even).
+  const double sp = r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
+                    r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0 +
+                    r2 * (1.0 / 355687428096000.0)))))))));
+  const double cp = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
+                    r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200.0 +
+                    r2 * (1.0 / 20922789888000.0))))))));
+  const std::int64_t q = bits & 3;
+  const double sv = (q & 1) ? cp : sp;
+  const double cv = (q & 1) ? sp : cp;
+  s = (q & 2) ? -sv : sv;
+  c = ((q + 1) & 2) ? -cv : cv;
+}
+
+}  // namespace
+
+void SinCos(double x, double* s, double* c) { SinCosInline(x, *s, *c); }
+
+std::size_t SourceTimeScratchSize(int K) { return 2 * static_cast<std::size_t>(kLanes) * K; }
+
 void SourceTimeSpectrum(const Rotor& rotor, const SourceTable& table, double c0,
-                        const Vec3& observer, int stride, int K, double* C, double* S,
-                        double* C_half, double* S_half, KernelDiagnostics& diagnostics) {
-  const double* V = rotor.hub_velocity.data();
+                        const Vec3& observer, int K, double* C, double* S, double* C_half,
+                        double* S_half, std::span<double> scratch, KernelDiagnostics& diagnostics) {
+  const double Vx = rotor.hub_velocity[0], Vy = rotor.hub_velocity[1], Vz = rotor.hub_velocity[2];
   const int B = rotor.num_blades;
   const double T = 2.0 * kPi / (rotor.omega * B);
   const double w = rotor.omega * B;  // 2 pi / T
-  const double c2mV2 = c0 * c0 - Dot(V, V);
+  const double c2mV2 = c0 * c0 - (Vx * Vx + Vy * Vy + Vz * Vz), inv_c2mV2 = 1.0 / c2mV2;
+  const double inv_c = 1.0 / c0, inv_4pi = 1.0 / (4.0 * kPi);
   // Observer minus hub at source time tau, less the hub-relative source
-  // position, is independent of tau: X_0 - V T/2 - X_H0.
-  double base[3];
-  for (int i = 0; i < 3; ++i) base[i] = observer[i] - V[i] * 0.5 * T - rotor.hub_position[i];
+  // position, does not depend on tau: X_0 - V T/2 - X_H0.
+  const double bx = observer[0] - Vx * 0.5 * T - rotor.hub_position[0];
+  const double by = observer[1] - Vy * 0.5 * T - rotor.hub_position[1];
+  const double bz = observer[2] - Vz * 0.5 * T - rotor.hub_position[2];
+  // Phases are taken relative to a reference propagation time and rotated
+  // back at the end, so the polynomial sincos sees small arguments.
+  const double u_ref = std::sqrt(bx * bx + by * by + bz * bz) * inv_c;
 
-  std::fill(C, C + K, 0.0);
-  std::fill(S, S + K, 0.0);
-  std::fill(C_half, C_half + K, 0.0);
-  std::fill(S_half, S_half + K, 0.0);
+  double* __restrict acc_c = scratch.data();
+  double* __restrict acc_s = scratch.data() + static_cast<std::size_t>(kLanes) * K;
+  std::fill(scratch.begin(), scratch.begin() + SourceTimeScratchSize(K), 0.0);
   const int N = table.num_samples;
-  const int used = N / stride;
   for (int n = 0; n < table.num_stations; ++n) {
     const std::size_t row = static_cast<std::size_t>(n) * N;
-    for (int q = 0; q < used; ++q) {
-      const std::size_t i = row + static_cast<std::size_t>(q) * stride;
-      const double tau = static_cast<double>(q) * stride * table.dtau;
-      const double wv[3] = {base[0] - table.yx[i], base[1] - table.yy[i], base[2] - table.yz[i]};
-      // (c^2 - V^2) u^2 - 2 (w.V) u - |w|^2 = 0 for the propagation time u,
-      // positive root in the form without cancellation for V < c / sqrt(2).
-      const double wV = Dot(wv, V), ww = Dot(wv, wv);
-      const double u = ww / (std::sqrt(wV * wV + c2mV2 * ww) - wV);
-      const double r_vec[3] = {wv[0] + V[0] * u, wv[1] + V[1] * u, wv[2] + V[2] * u};
-      const double r = c0 * u;
-      const double v[3] = {table.vx[i], table.vy[i], table.vz[i]};
-      const double a[3] = {table.ax[i], table.ay[i], table.az[i]};
-      const double l[3] = {table.lx[i], table.ly[i], table.lz[i]};
-      const double ld[3] = {table.ldx[i], table.ldy[i], table.ldz[i]};
-      double D;
-      const double p = CompactLoadingPressure(r_vec, r, v, a, l, ld, c0, &D);
-      diagnostics.Note(n, D, r);
-      const double weight = p * D;  // dt / dtau = 1 - M_r
-      const double theta = w * (tau + u);
-      AccumulateHarmonics(theta, weight, K, C, S);
-      if ((q & 1) == 0) AccumulateHarmonics(theta, weight, K, C_half, S_half);
+    const double* __restrict yx = table.yx.data() + row;
+    const double* __restrict yy = table.yy.data() + row;
+    const double* __restrict yz = table.yz.data() + row;
+    const double* __restrict vx = table.vx.data() + row;
+    const double* __restrict vy = table.vy.data() + row;
+    const double* __restrict vz = table.vz.data() + row;
+    const double* __restrict ax = table.ax.data() + row;
+    const double* __restrict ay = table.ay.data() + row;
+    const double* __restrict az = table.az.data() + row;
+    const double* __restrict lx = table.lx.data() + row;
+    const double* __restrict ly = table.ly.data() + row;
+    const double* __restrict lz = table.lz.data() + row;
+    const double* __restrict ldx = table.ldx.data() + row;
+    const double* __restrict ldy = table.ldy.data() + row;
+    const double* __restrict ldz = table.ldz.data() + row;
+    double min_d[kLanes], min_r[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      min_d[l] = std::numeric_limits<double>::infinity();
+      min_r[l] = std::numeric_limits<double>::infinity();
     }
+    for (int q0 = 0; q0 < N; q0 += kLanes) {
+      double weight[kLanes], c1[kLanes], s1[kLanes];
+      for (int l = 0; l < kLanes; ++l) {
+        const int q = q0 + l;
+        const double wx = bx - yx[q], wy = by - yy[q], wz = bz - yz[q];
+        // (c^2 - V^2) u^2 - 2 (w.V) u - |w|^2 = 0 for the propagation time u;
+        // the sum form loses at most one bit for V < c / 2.
+        const double wV = wx * Vx + wy * Vy + wz * Vz, ww = wx * wx + wy * wy + wz * wz;
+        const double u = (wV + std::sqrt(wV * wV + ww * c2mV2)) * inv_c2mV2;
+        const double r = c0 * u, inv_r = 1.0 / r;
+        const double nx = (wx + Vx * u) * inv_r, ny = (wy + Vy * u) * inv_r, nz = (wz + Vz * u) * inv_r;
+        // Compact F1A, as CompactLoadingPressure.
+        const double Mr = (nx * vx[q] + ny * vy[q] + nz * vz[q]) * inv_c;
+        const double M2 = (vx[q] * vx[q] + vy[q] * vy[q] + vz[q] * vz[q]) * inv_c * inv_c;
+        const double Mdot_r = (nx * ax[q] + ny * ay[q] + nz * az[q]) * inv_c;
+        const double l_r = nx * lx[q] + ny * ly[q] + nz * lz[q];
+        const double ldot_r = nx * ldx[q] + ny * ldy[q] + nz * ldz[q];
+        const double l_M = (lx[q] * vx[q] + ly[q] * vy[q] + lz[q] * vz[q]) * inv_c;
+        // dt / dtau = (1 - M_r) / (1 - M_o,r), with M_o,r = n.V / c of the
+        // observer, which moves with the hub; one division gives both inverses.
+        const double D = 1.0 - Mr, E = 1.0 - (nx * Vx + ny * Vy + nz * Vz) * inv_c;
+        const double inv_DE = 1.0 / (D * E), inv_D = E * inv_DE;
+        const double far = (ldot_r + l_r * Mdot_r * inv_D) * inv_c * inv_r;
+        const double near = (l_r * (1.0 - M2) * inv_D - l_M) * inv_r * inv_r;
+        // p dt / dtau, p = (far + near) / (4 pi D^2).
+        weight[l] = (far + near) * inv_DE * inv_4pi;
+        SinCosInline(w * (q * table.dtau + (u - u_ref)), s1[l], c1[l]);
+        min_d[l] = std::min(min_d[l], D);
+        min_r[l] = std::min(min_r[l], r);
+      }
+      // cos and sin of k theta by the angle-addition recurrence in k.
+      double ck[kLanes], sk[kLanes];
+      for (int l = 0; l < kLanes; ++l) { ck[l] = c1[l]; sk[l] = s1[l]; }
+      for (int k = 0; k < K; ++k) {
+        double* __restrict ac = acc_c + static_cast<std::size_t>(k) * kLanes;
+        double* __restrict as = acc_s + static_cast<std::size_t>(k) * kLanes;
+        for (int l = 0; l < kLanes; ++l) {
+          ac[l] += weight[l] * ck[l];
+          as[l] += weight[l] * sk[l];
+          const double cn = ck[l] * c1[l] - sk[l] * s1[l];
+          sk[l] = sk[l] * c1[l] + ck[l] * s1[l];
+          ck[l] = cn;
+        }
+      }
+    }
+    double station_d = min_d[0], station_r = min_r[0];
+    for (int l = 1; l < kLanes; ++l) {
+      station_d = std::min(station_d, min_d[l]);
+      station_r = std::min(station_r, min_r[l]);
+    }
+    diagnostics.Note(n, station_d, station_r);
   }
-  // (2 / T) dtau_used = 2 B / used.
-  const double scale = 2.0 * B / used, scale_half = 2.0 * B / (used / 2);
+  // (2 / T) dtau = 2 B / N; even lanes are the even samples (N and the lane
+  // blocks are multiples of kLanes).
+  const double scale = 2.0 * B / N, scale_half = 2.0 * B / (N / 2);
   for (int k = 0; k < K; ++k) {
-    C[k] *= scale;
-    S[k] *= scale;
-    C_half[k] *= scale_half;
-    S_half[k] *= scale_half;
+    double c = 0.0, s = 0.0, ch = 0.0, sh = 0.0;
+    for (int l = 0; l < kLanes; ++l) {
+      c += acc_c[k * kLanes + l];
+      s += acc_s[k * kLanes + l];
+      if ((l & 1) == 0) { ch += acc_c[k * kLanes + l]; sh += acc_s[k * kLanes + l]; }
+    }
+    // Undo the reference phase: sum w e^{i k theta} = e^{i k w u_ref} sum w e^{i k theta'}.
+    const double rc = std::cos((k + 1) * w * u_ref), rs = std::sin((k + 1) * w * u_ref);
+    C[k] = scale * (rc * c - rs * s);
+    S[k] = scale * (rs * c + rc * s);
+    C_half[k] = scale_half * (rc * ch - rs * sh);
+    S_half[k] = scale_half * (rs * ch + rc * sh);
     if (!std::isfinite(C[k]) || !std::isfinite(S[k])) diagnostics.non_finite = true;
   }
 }

@@ -50,6 +50,7 @@ constexpr double kConvergenceDb = 0.001;
 constexpr double kLevelWindowDb = 60.0;
 constexpr int kRefinements = 4;  // the table holds 2^4 times the first estimate's samples
 constexpr int kMaxRetardedNodes = 4096;
+constexpr int kScanSamples = 512;  // per revolution, for the limit scan of heron1 mode
 
 // The largest level change between two estimates of the same harmonics.
 double LevelChange(const double* C, const double* S, const double* C2, const double* S2, int K) {
@@ -76,10 +77,30 @@ struct RotorPhaseOne {
   bool periodic = true;
   int num_harmonics = 0;
   std::vector<StationModel> stations;  // exact model
-  SourceTable table;                   // exact, periodic rotors
-  int first_stride = 1;
+  std::vector<SourceTable> levels;     // exact, periodic rotors: samples doubling level by level
   Heron1Coefficients coefficients;     // heron1 mode
+  // heron1 mode samples the sources too sparsely (M / B times per period) to
+  // see every close approach or Mach number peak; a table of the exact model
+  // is scanned instead where a bound says the limits may be reached.
+  SourceTable scan_table;
+  double max_speed = 0.0;   // m/s, over the scan table
+  double max_extent = 0.0;  // largest source distance from the hub, m
 };
+
+// Whether any source may come within 0.5 R of the observer or reach
+// M_r = 0.95 toward it: bounds by the largest source speed and extent.
+bool NeedsLimitScan(const Rotor& rotor, const RotorPhaseOne& p1, const Vec3& x0, double c0) {
+  if (p1.max_speed >= 0.95 * c0) return true;
+  const double* V = rotor.hub_velocity.data();
+  const double speed = std::sqrt(V[0] * V[0] + V[1] * V[1] + V[2] * V[2]);
+  double d2 = 0.0;
+  for (int i = 0; i < 3; ++i) d2 += (x0[i] - rotor.hub_position[i]) * (x0[i] - rotor.hub_position[i]);
+  const double d = std::sqrt(d2);
+  const double T = 2.0 * kPi / (rotor.omega * rotor.num_blades);
+  // The observer-hub offset changes by at most V (T + u) over the window.
+  const double u_max = (d + p1.max_extent + speed * T) / (c0 - speed);
+  return d - p1.max_extent - speed * (T + u_max) < 0.5 * rotor.radius;
+}
 
 struct ObserverOutcome {
   KernelDiagnostics diagnostics;
@@ -160,7 +181,10 @@ std::vector<RotorSpectra> CombineGroups(const RotorCase& rc, const std::vector<R
     RotorSpectra sum = MakeSpectra(rc.rotors[h], h, K, J);
     sum.members = members;
     sum.label.clear();
-    for (int g : members) sum.label += (sum.label.empty() ? "" : "+") + std::to_string(g + 1);
+    for (int g : members) {
+      if (!sum.label.empty()) sum.label += '+';
+      sum.label += std::to_string(g + 1);
+    }
     const RotorSpectra& first = rotors[h];
     for (std::size_t j = 0; j < J; ++j) {
       for (int k = 0; k < K; ++k) {
@@ -188,8 +212,8 @@ Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
   if (options.as_printed && options.mode != Mode::kHeron1) {
     throw std::invalid_argument("--as-printed applies to --mode heron1 only");
   }
-  if (options.samples != 0 && (options.samples < 4 || options.samples % 2 != 0)) {
-    throw std::invalid_argument("--samples must be an even number >= 4");
+  if (options.samples != 0 && (options.samples < 16 || options.samples % 8 != 0)) {
+    throw std::invalid_argument("--samples must be a multiple of 8, at least 16");
   }
   if (options.mode == Mode::kHeron1) ValidateForHeron1(rc);
   const auto start = std::chrono::steady_clock::now();
@@ -212,22 +236,30 @@ Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
     if (options.mode == Mode::kHeron1) {
       p1.coefficients = ComputeHeron1Coefficients(rotor, geometry);
       p1.num_harmonics = Heron1HarmonicCount(rotor.heron1.M, rotor.num_blades);
+      p1.scan_table = BuildSourceTable(rotor, kScanSamples, Geometry::kCorrect);
+      const SourceTable& t = p1.scan_table;
+      for (std::size_t i = 0; i < t.vx.size(); ++i) {
+        p1.max_speed = std::max(p1.max_speed, std::sqrt(t.vx[i] * t.vx[i] + t.vy[i] * t.vy[i] + t.vz[i] * t.vz[i]));
+        p1.max_extent = std::max(p1.max_extent, std::sqrt(t.yx[i] * t.yx[i] + t.yy[i] * t.yy[i] + t.yz[i] * t.yz[i]));
+      }
       continue;
     }
     p1.num_harmonics = options.harmonics;
     p1.stations = BuildStationModels(rotor);
     if (!p1.periodic) continue;
     if (options.samples > 0) {
-      p1.table = BuildSourceTable(rotor, options.samples, geometry);
-      p1.first_stride = 1;
+      p1.levels.push_back(BuildSourceTable(rotor, options.samples, geometry));
     } else {
       // First estimate: four samples per period of the highest harmonic in the
-      // integrand (K B from the phase, plus the input harmonics), refined by
-      // halving the stride until converged.
+      // integrand (K B from the phase, plus the input harmonics), doubled until
+      // converged. The coarser levels are subsets of the finest.
       const int bandwidth = options.harmonics * rotor.num_blades + HighestInputHarmonic(rotor) + 8;
       const int first = std::max(64, NextPowerOfTwo(4 * bandwidth));
-      p1.first_stride = 1 << kRefinements;
-      p1.table = BuildSourceTable(rotor, first * p1.first_stride, geometry);
+      SourceTable finest = BuildSourceTable(rotor, first << kRefinements, geometry);
+      for (int level = 0; level < kRefinements; ++level) {
+        p1.levels.push_back(Subsample(finest, 1 << (kRefinements - level)));
+      }
+      p1.levels.push_back(std::move(finest));
     }
   }
 
@@ -246,6 +278,7 @@ Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
       hist = std::max(hist, rc.rotors[h].heron1.M);
     }
     std::vector<double> C(kmax), S(kmax), C2(kmax), S2(kmax), history(hist);
+    std::vector<double> scratch(SourceTimeScratchSize(kmax));
     std::vector<double> nodes, weights;
     for (std::size_t j = range.begin(); j != range.end(); ++j) {
       const Vec3& x0 = rc.observers[j].position;
@@ -256,15 +289,19 @@ Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
         const int K = p1.num_harmonics;
         if (options.mode == Mode::kHeron1) {
           Heron1Spectrum(rotor, p1.coefficients, rc.c0, x0, history, C.data(), S.data(), out.diagnostics);
+          if (NeedsLimitScan(rotor, p1, x0, rc.c0)) {
+            SourceTimeSpectrum(rotor, p1.scan_table, rc.c0, x0, 0, nullptr, nullptr, nullptr, nullptr,
+                               scratch, out.diagnostics);
+          }
           out.samples = rotor.heron1.M / rotor.num_blades;
         } else if (p1.periodic) {
-          for (int stride = p1.first_stride;; stride /= 2) {
+          for (const SourceTable& table : p1.levels) {
             out.diagnostics = KernelDiagnostics{};
-            SourceTimeSpectrum(rotor, p1.table, rc.c0, x0, stride, K, C.data(), S.data(), C2.data(),
-                               S2.data(), out.diagnostics);
+            SourceTimeSpectrum(rotor, table, rc.c0, x0, K, C.data(), S.data(), C2.data(), S2.data(),
+                               scratch, out.diagnostics);
             out.change_db = LevelChange(C.data(), S.data(), C2.data(), S2.data(), K);
-            out.samples = p1.table.num_samples / stride;
-            if (out.change_db <= kConvergenceDb || stride == 1) break;
+            out.samples = table.num_samples;
+            if (out.change_db <= kConvergenceDb) break;
           }
         } else {
           // Pitch or roll rates: the history is not periodic; Gauss-Legendre in

@@ -45,4 +45,27 @@ SourceTable BuildSourceTable(const Rotor& rotor, int samples_per_revolution, Geo
   return t;
 }
 
+SourceTable Subsample(const SourceTable& table, int stride) {
+  SourceTable t;
+  t.num_stations = table.num_stations;
+  t.num_samples = table.num_samples / stride;
+  t.dtau = table.dtau * stride;
+  std::vector<double> SourceTable::*const columns[] = {
+      &SourceTable::yx, &SourceTable::yy, &SourceTable::yz, &SourceTable::vx, &SourceTable::vy,
+      &SourceTable::vz, &SourceTable::ax, &SourceTable::ay, &SourceTable::az, &SourceTable::lx,
+      &SourceTable::ly, &SourceTable::lz, &SourceTable::ldx, &SourceTable::ldy, &SourceTable::ldz};
+  for (auto column : columns) {
+    const std::vector<double>& from = table.*column;
+    std::vector<double>& to = t.*column;
+    to.resize(static_cast<std::size_t>(t.num_stations) * t.num_samples);
+    for (int n = 0; n < t.num_stations; ++n) {
+      for (int j = 0; j < t.num_samples; ++j) {
+        to[static_cast<std::size_t>(n) * t.num_samples + j] =
+            from[static_cast<std::size_t>(n) * table.num_samples + static_cast<std::size_t>(j) * stride];
+      }
+    }
+  }
+  return t;
+}
+
 }  // namespace heron

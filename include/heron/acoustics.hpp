@@ -75,14 +75,21 @@ HubRetardation RetardHub(const Rotor& rotor, const Vec3& observer, double c0);
 // moving with the hub, c (t - tau) = |X_0'(t) - y(tau)| is a quadratic in t
 // for each tabulated source time, solved in closed form, and
 //   C_k - i S_k = (2 / T) sum over blades of the integral over [0, T) of p e^{-i k w t} dt
-//               = (2 / T) integral over one revolution of blade 0 of p (1 - M_r) e^{-i k w t(tau)} dtau,
-// a periodic integrand, so the trapezoidal rule on the N / stride table
-// samples converges spectrally. The even-numbered samples alone give the
-// N / (2 stride) estimate (C_half, S_half) for the convergence check.
-// Arrays have K entries (k = 1..K).
+//               = (2 / T) integral over one revolution of blade 0 of p (dt/dtau) e^{-i k w t(tau)} dtau,
+// dt/dtau = (1 - M_r) / (1 - M_o,r) with M_o,r = n.V / c for the observer
+// moving with the hub velocity V; a periodic integrand, so the trapezoidal rule on the table's samples
+// converges spectrally. The even-numbered samples alone give the estimate with
+// half the samples (C_half, S_half) for the convergence check. Arrays have K
+// entries (k = 1..K); K = 0 only scans the limits into `diagnostics`.
+// `scratch` holds at least SourceTimeScratchSize(K) doubles.
+std::size_t SourceTimeScratchSize(int K);
 void SourceTimeSpectrum(const Rotor& rotor, const SourceTable& table, double c0,
-                        const Vec3& observer, int stride, int K, double* C, double* S,
-                        double* C_half, double* S_half, KernelDiagnostics& diagnostics);
+                        const Vec3& observer, int K, double* C, double* S, double* C_half,
+                        double* S_half, std::span<double> scratch, KernelDiagnostics& diagnostics);
+
+// sin and cos of x to about 1 ulp for |x| < 1e5, written so that loops over
+// arrays of x vectorise (no library call).
+void SinCos(double x, double* s, double* c);
 
 // Exact kinematics, observer-time dominant: at each observer time node the
 // emission time of every blade and station is solved by Newton's method to

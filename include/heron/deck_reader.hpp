@@ -58,4 +58,8 @@ RotorCase ToRotorCase(const DeckCards& cards);
 // ParseDeck + ToRotorCase on a file.
 RotorCase ReadDeck(const std::string& path);
 
+// The whole text of an input file (decks and TOML cases). Throws InputError
+// "PATH: cannot open: <reason>".
+std::string ReadInputFile(const std::string& path);
+
 }  // namespace heron

@@ -26,7 +26,11 @@ struct SourceTable {
   std::vector<double> ldx, ldy, ldz;  // its rate, N/s
 };
 
+// samples_per_revolution must be a multiple of 8 (the kernel's lane blocks).
 SourceTable BuildSourceTable(const Rotor& rotor, int samples_per_revolution, Geometry geometry);
+
+// Every stride-th sample of a table: the table with N / stride samples.
+SourceTable Subsample(const SourceTable& table, int stride);
 
 // True when the blade motion relative to the hub is periodic (no pitch or
 // roll rate), which the source-time evaluation of exact mode requires.

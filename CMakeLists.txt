@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.25)
+project(heron VERSION 0.1.0 LANGUAGES CXX)
+
+option(HERON_BUILD_TESTS "Build the unit, physics and e2e tests" ON)
+option(HERON_BUILD_BENCH "Build the Google Benchmark programs" OFF)
+option(HERON_WERROR "Treat compiler warnings as errors" OFF)
+option(HERON_NATIVE "Optimise for this machine (-march=native)" OFF)
+
+# A numerical code is only useful optimised: Release unless told otherwise.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+# FindHDF5's C component probes the library with a C compile.
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
+find_package(tomlplusplus 3 REQUIRED)  # Debian's libtomlplusplus-dev ships a CMake config
+find_package(CLI11 2 REQUIRED CONFIG)
+
+add_library(heron_warnings INTERFACE)
+target_compile_options(heron_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${HERON_WERROR}>:-Werror>)
+# g++ 12 at -O3 reports -Wrestrict inside libstdc++'s `"literal" + std::string`
+# (GCC bug 105329), a false positive that would otherwise fail -Werror builds.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(heron_warnings INTERFACE -Wno-restrict)
+endif()
+
+# Explicit list (no GLOB): a new stage of the pipeline is a visible change.
+add_library(heron_core STATIC
+  src/error.cpp
+  src/azimuth_series.cpp
+  src/rotor_case.cpp
+  src/deck_reader.cpp
+  src/config_reader.cpp
+  src/kinematics.cpp
+  src/coefficients.cpp
+  src/source_table.cpp
+  src/acoustics.cpp
+  src/spectrum.cpp
+  src/footprint.cpp
+  src/csv_writer.cpp
+  src/hdf5_writer.cpp
+  src/report.cpp
+  src/version.cpp
+)
+add_library(heron::core ALIAS heron_core)
+target_include_directories(heron_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_features(heron_core PUBLIC cxx_std_20)
+# hdf5::hdf5_hl is linked explicitly: FindHDF5 does not make it pull in
+# hdf5::hdf5 (Kitware issue 24206).
+target_link_libraries(heron_core
+  PUBLIC Eigen3::Eigen TBB::tbb hdf5::hdf5 hdf5::hdf5_hl
+  PRIVATE heron_warnings tomlplusplus::tomlplusplus)
+# Only version.cpp reads it, so a version bump recompiles one file.
+set_property(SOURCE src/version.cpp APPEND PROPERTY
+             COMPILE_DEFINITIONS HERON_VERSION="${PROJECT_VERSION}")
+# The kernels never read errno; without this, every sqrt is a possible
+# library call with a side effect and the sample loops cannot vectorise.
+target_compile_options(heron_core PRIVATE -fno-math-errno)
+if(HERON_NATIVE)
+  target_compile_options(heron_core PUBLIC -march=native)
+endif()
+
+add_executable(heron src/main.cpp)
+target_link_libraries(heron PRIVATE heron::core heron_warnings CLI11::CLI11)
+install(TARGETS heron)
+
+if(HERON_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HERON_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,132 @@
+// Validation of a RotorCase (whatever file it came from) and the derived
+// rotor quantities. Messages name the origin strings the readers set, so a
+// violation points at a card (file:line) or a TOML key.
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "heron/error.hpp"
+#include "heron/rotor_case.hpp"
+#include "heron/units.hpp"
+
+namespace heron {
+
+namespace {
+
+// Shortest text that reads back as the same double ("8.5344", "nan").
+std::string Number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+void CheckFinite(ErrorList& errors, const std::string& where, const std::string& subject,
+                 double value) {
+  if (!std::isfinite(value)) errors.Add(where, subject, "a finite number", Number(value));
+}
+
+void CheckFinite(ErrorList& errors, const std::string& where, const std::string& subject,
+                 const AzimuthSeries& series) {
+  for (std::size_t k = 0; k < series.cos.size(); ++k)
+    CheckFinite(errors, where, subject + " cos[" + std::to_string(k) + "]", series.cos[k]);
+  for (std::size_t k = 0; k < series.sin.size(); ++k)
+    CheckFinite(errors, where, subject + " sin[" + std::to_string(k) + "]", series.sin[k]);
+  // The evaluators index sin[k] for every cosine k.
+  if (series.cos.empty() || series.sin.size() != series.cos.size())
+    errors.Add(where, subject, "cos and sin of the same non-zero size K + 1",
+               "sizes " + std::to_string(series.cos.size()) + " and " +
+                   std::to_string(series.sin.size()));
+}
+
+}  // namespace
+
+double Rotor::BladePassageFrequencyHz() const { return num_blades * omega / (2.0 * kPi); }
+
+void Validate(const RotorCase& rotor_case) {
+  ErrorList errors;
+  const std::string& file = rotor_case.source_name;
+  if (!(rotor_case.c0 > 0))
+    errors.Add(file, "speed of sound c0", "c0 > 0 m/s", Number(rotor_case.c0));
+  if (!(rotor_case.rho0 >= 0))
+    errors.Add(file, "air density rho0", "rho0 >= 0 kg/m^3", Number(rotor_case.rho0));
+  if (rotor_case.rotors.empty()) errors.Add(file, "rotors", "at least one rotor", "none");
+  if (rotor_case.observers.empty())
+    errors.Add(file, "observers", "at least one observer", "none");
+
+  for (const Rotor& rotor : rotor_case.rotors) {
+    const std::string& where = rotor.origin;
+    if (!(rotor.omega > 0))
+      errors.Add(where, "rotor speed Omega", "Omega > 0 rad/s", Number(rotor.omega));
+    if (!(rotor.radius > 0)) errors.Add(where, "rotor radius R", "R > 0 m", Number(rotor.radius));
+    if (rotor.num_blades < 1)
+      errors.Add(where, "blade count B", "B >= 1", std::to_string(rotor.num_blades));
+    // Not a NaN-proof comparison on purpose: CheckFinite below reports NaNs.
+    if (rotor.flap_hinge < 0 || rotor.flap_hinge >= rotor.radius)
+      errors.Add(where, "flap hinge offset e_f", "0 <= e_f < R = " + Number(rotor.radius) + " m",
+                 Number(rotor.flap_hinge) + " m");
+    if (rotor.lag_hinge < 0 || rotor.lag_hinge >= rotor.radius)
+      errors.Add(where, "lag hinge offset e_l", "0 <= e_l < R = " + Number(rotor.radius) + " m",
+                 Number(rotor.lag_hinge) + " m");
+    if (rotor.stations.empty())
+      errors.Add(where, "radial stations", "at least one station", "none");
+
+    CheckFinite(errors, where, "rotor speed Omega", rotor.omega);
+    CheckFinite(errors, where, "rotor radius R", rotor.radius);
+    CheckFinite(errors, where, "flap hinge offset e_f", rotor.flap_hinge);
+    CheckFinite(errors, where, "lag hinge offset e_l", rotor.lag_hinge);
+    CheckFinite(errors, where, "reference azimuth psi0", rotor.psi0);
+    const char* axes = "XYZ";
+    for (int i = 0; i < 3; ++i) {
+      CheckFinite(errors, where, std::string("hub position ") + axes[i] + "_H",
+                  rotor.hub_position[i]);
+      CheckFinite(errors, where, std::string("hub velocity ") + axes[i] + "dot_H",
+                  rotor.hub_velocity[i]);
+    }
+    CheckFinite(errors, where, "shaft pitch theta0", rotor.theta0);
+    CheckFinite(errors, where, "shaft roll phi0", rotor.phi0);
+    CheckFinite(errors, where, "pitch rate thetadot", rotor.theta_dot);
+    CheckFinite(errors, where, "roll rate phidot", rotor.phi_dot);
+    CheckFinite(errors, where, "flap angle beta", rotor.beta);
+    CheckFinite(errors, where, "lag angle zeta", rotor.zeta);
+
+    for (std::size_t n = 0; n < rotor.stations.size(); ++n) {
+      const BladeStation& s = rotor.stations[n];
+      const std::string name = "station " + std::to_string(n + 1);
+      if (!(s.r_over_R > 0 && s.r_over_R <= 1))
+        errors.Add(where, name + " r/R", "0 < r/R <= 1", Number(s.r_over_R));
+      CheckFinite(errors, where, name + " eta_N", s.eta_N);
+      CheckFinite(errors, where, name + " eta_T", s.eta_T);
+      CheckFinite(errors, where, name + " F_N", s.F_N);
+      CheckFinite(errors, where, name + " F_T", s.F_T);
+    }
+  }
+
+  for (const Observer& observer : rotor_case.observers)
+    for (int i = 0; i < 3; ++i)
+      CheckFinite(errors, observer.origin, std::string("observer ") + "XYZ"[i] + "0",
+                  observer.position[i]);
+  errors.ThrowIfAny();
+}
+
+void ValidateForHeron1(const RotorCase& rotor_case) {
+  ErrorList errors;
+  // A deck's origin is card 3's columns; a TOML origin is the key path.
+  const std::string subject = rotor_case.source_format == "heron1-deck"
+                                  ? "card 3 field 1 (azimuth stations M)"
+                                  : "azimuth stations M";
+  for (const Rotor& rotor : rotor_case.rotors) {
+    const int M = rotor.heron1.M, B = rotor.num_blades;
+    // The 1969 program steps every blade over the same M azimuth stations,
+    // so M / B must be whole (B >= 1 is Validate's).
+    if (M < 2 || B < 1 || M % B != 0)
+      errors.Add(rotor.heron1.origin, subject,
+                 "M >= 2 with M/B a whole number for --mode heron1",
+                 "M = " + std::to_string(M) + " with B = " + std::to_string(B));
+  }
+  errors.ThrowIfAny();
+}
+
+}  // namespace heron

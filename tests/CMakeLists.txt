@@ -1,0 +1,52 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# heron_add_test(name label source...): one gtest executable, its tests
+# discovered one by one and labelled unit|physics|e2e (ctest -L physics).
+# Discovery runs when ctest starts (PRE_TEST), so a new file in
+# tests/data/bad/ becomes a test without relinking cli_test.
+function(heron_add_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE heron::core heron_warnings GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE HERON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label})
+endfunction()
+
+# Each file is added only once it exists, so the tree builds while the team
+# is still writing them.
+set(HERON_UNIT_TESTS
+  unit/deck_reader_test.cpp
+  unit/config_reader_test.cpp
+  unit/bad_inputs_test.cpp
+  unit/writers_test.cpp
+)
+# Physics checks against analytic results and published data (explicit list:
+# the lead appends files here, e.g. physics/acoustics_test.cpp).
+set(HERON_PHYSICS_TESTS
+  physics/gutin_test.cpp
+  physics/retarded_vs_source_time_test.cpp
+  physics/convergence_test.cpp
+  physics/scaling_test.cpp
+  physics/threads_test.cpp
+  physics/kinematics_test.cpp
+  physics/h151_published_test.cpp
+)
+set(HERON_E2E_TESTS
+  e2e/cli_test.cpp
+)
+
+foreach(label unit physics e2e)
+  string(TOUPPER ${label} upper)
+  foreach(file IN LISTS HERON_${upper}_TESTS)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+      get_filename_component(stem ${file} NAME_WE)
+      heron_add_test(${stem} ${label} ${file})
+    endif()
+  endforeach()
+endforeach()
+
+# The e2e tests run the installed-to-be program itself.
+if(TARGET cli_test)
+  target_compile_definitions(cli_test PRIVATE HERON_EXECUTABLE="$<TARGET_FILE:heron>")
+  add_dependencies(cli_test heron)
+endif()

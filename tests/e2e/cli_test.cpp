@@ -1,0 +1,218 @@
+// The heron program as a user runs it: exit codes, messages and the files it
+// leaves. Each test runs in its own empty directory.
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <hdf5_hl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = HERON_SOURCE_DIR;
+const fs::path kBadInputs = kSource / "tests" / "data" / "bad";
+
+std::string Quote(const fs::path& path) {
+  std::string quoted = "'";
+  for (char c : path.string()) quoted += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::size_t CountLines(const fs::path& path) {
+  const std::string text = ReadFile(path);
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace_if(
+        name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+    base_ = fs::temp_directory_path() / ("heron_cli_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(base_);
+    fs::create_directories(work());
+  }
+  void TearDown() override { fs::remove_all(base_); }
+
+  // The directory heron runs in; its captured output lives beside it, so
+  // that work() holds exactly what heron wrote.
+  fs::path work() const { return base_ / "work"; }
+
+  Result Heron(const std::string& arguments) const {
+    const std::string command = "cd " + Quote(work()) + " && " + Quote(HERON_EXECUTABLE) + " " +
+                                arguments + " </dev/null >" + Quote(base_ / "stdout") + " 2>" +
+                                Quote(base_ / "stderr");
+    const int status = std::system(command.c_str());
+    Result result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = ReadFile(base_ / "stdout");
+    result.err = ReadFile(base_ / "stderr");
+    return result;
+  }
+
+  std::vector<std::string> WorkFiles() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(work()))
+      names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path base_;
+};
+
+const std::string kH151 = Quote(kSource / "configs" / "h151.deck");
+
+TEST_F(Cli, VersionPrintsTheProjectVersion) {
+  const Result r = Heron("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("heron "), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, Heron1AsPrintedWritesOneRowPerObserverAndHarmonic) {
+  const Result r = Heron("run " + kH151 + " --mode heron1 --as-printed --csv out.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(CountLines(work() / "out.csv"), 1u + 1 * 2 * 4);  // 1 rotor, 2 observers, 4 harmonics
+  EXPECT_NE(r.err.find("AS PRINTED"), std::string::npos) << r.err;
+  EXPECT_EQ(WorkFiles(), std::vector<std::string>{"out.csv"});
+}
+
+TEST_F(Cli, ExactModeReportsTenHarmonicsByDefault) {
+  const Result r = Heron("run " + kH151 + " --csv out.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(CountLines(work() / "out.csv"), 1u + 2 * 10);
+  EXPECT_NE(r.err.find("convergence"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, WithoutOutputOptionsWritesCaseStemH5Here) {
+  const Result r = Heron("run " + kH151);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(WorkFiles(), std::vector<std::string>{"h151.h5"});
+  EXPECT_NE(r.err.find("h151.h5"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, Hdf5OutputHasTheCaseAndTheSpectra) {
+  const Result r = Heron("run " + kH151 + " -o out.h5 --report");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("SPL (dB)"), std::string::npos) << "report on stdout";
+  const hid_t file = H5Fopen((work() / "out.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  hsize_t dims[2] = {0, 0};
+  ASSERT_GE(H5LTget_dataset_info(file, "/rotor_1/spl", dims, nullptr, nullptr), 0);
+  EXPECT_EQ(dims[0], 2u);
+  EXPECT_EQ(dims[1], 10u);
+  char mode[16] = {};
+  H5LTget_attribute_string(file, "/", "mode", mode);
+  EXPECT_STREQ(mode, "exact");
+  hsize_t n = 0;
+  H5T_class_t type_class;
+  size_t size = 0;
+  ASSERT_GE(H5LTget_attribute_info(file, "/", "case_text", &n, &type_class, &size), 0);
+  std::string text(size, '\0');
+  H5LTget_attribute_string(file, "/", "case_text", text.data());
+  EXPECT_EQ(text.c_str(), ReadFile(kSource / "configs" / "h151.deck"));
+  H5Fclose(file);
+}
+
+TEST_F(Cli, AsPrintedNeedsHeron1Mode) {
+  const Result r = Heron("run " + kH151 + " --as-printed --csv out.csv");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--as-printed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("heron1"), std::string::npos) << r.err;
+  EXPECT_EQ(WorkFiles(), std::vector<std::string>{});
+}
+
+TEST_F(Cli, UnknownOptionIsRejected) {
+  const Result r = Heron("run " + kH151 + " --no-such-option");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--no-such-option"), std::string::npos) << r.err;
+  EXPECT_EQ(WorkFiles(), std::vector<std::string>{});
+}
+
+TEST_F(Cli, HarmonicsOutOfRangeIsRejected) {
+  EXPECT_NE(Heron("run " + kH151 + " --harmonics 0").exit_code, 0);
+  EXPECT_NE(Heron("run " + kH151 + " --harmonics 1001").exit_code, 0);
+  EXPECT_NE(Heron("run " + kH151 + " --threads -1").exit_code, 0);
+  EXPECT_EQ(WorkFiles(), std::vector<std::string>{});
+}
+
+TEST_F(Cli, MissingCaseFileIsAnInputError) {
+  const Result r = Heron("run no-such-case.deck -o out.h5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("heron: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no-such-case.deck"), std::string::npos) << r.err;
+  EXPECT_EQ(WorkFiles(), std::vector<std::string>{});
+}
+
+// Every tests/data/bad/*.deck|*.toml, with its sibling *.expected holding
+// the text (one or more lines) stderr must contain. Files named heron1-*
+// are rejected only by the 1969 mode's checks.
+std::vector<std::string> BadInputs() {
+  std::vector<std::string> names;
+  if (!fs::is_directory(kBadInputs)) return names;
+  for (const auto& e : fs::directory_iterator(kBadInputs)) {
+    const std::string ext = e.path().extension().string();
+    if (ext == ".deck" || ext == ".toml") names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(BadInputsDirectory, HasCases) { EXPECT_FALSE(BadInputs().empty()) << kBadInputs; }
+
+class BadInput : public Cli, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(BadInput, ExitsTwoWithTheExpectedMessageAndWritesNothing) {
+  const fs::path input = kBadInputs / GetParam();
+  const fs::path expected_file = fs::path(input).replace_extension(".expected");
+  ASSERT_TRUE(fs::exists(expected_file)) << "missing " << expected_file;
+  const bool heron1 = GetParam().rfind("heron1-", 0) == 0;
+
+  const Result r =
+      Heron("run " + Quote(input) + (heron1 ? " --mode heron1" : "") + " -o out.h5 --csv out.csv");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  std::istringstream expected(ReadFile(expected_file));
+  for (std::string line; std::getline(expected, line);) {
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+    if (line.empty()) continue;
+    EXPECT_NE(r.err.find(line), std::string::npos) << "expected: " << line << "\nstderr: " << r.err;
+  }
+  EXPECT_EQ(WorkFiles(), std::vector<std::string>{});
+}
+
+std::string TestName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param;
+  std::replace_if(
+      name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(DataBad, BadInput, ::testing::ValuesIn(BadInputs()), TestName);
+// Until tests/data/bad/ has files the suite is empty; HasCases reports that.
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BadInput);
+
+}  // namespace

@@ -1,0 +1,146 @@
+// Two independent algorithms for the same harmonics must agree.
+//
+// Exact mode (SourceTimeSpectrum, reached through EvaluateFootprint) works in
+// source time: it tabulates one blade over a revolution, finds each sample's
+// arrival time in closed form and integrates p (1 - M_r) e^{-i k w t} dtau.
+// RetardedTimeSpectrum works in observer time: at each node it finds every
+// blade's and station's emission time by Newton's method, sums the
+// pressures of all blades and takes the discrete Fourier sum. They share
+// only the kinematics and the pressure kernel; the blade sum, the
+// retarded-time relation, the Jacobian 1 - M_r, the observer motion and the
+// phase origin of the harmonics are done differently, so agreement pins the
+// sign conventions of all of them (a wrong sign of the observer drift, the
+// mid-period convention or the Jacobian would show at O(1)).
+//
+// Tolerance: C_k and S_k (k = 1..10) agree to 1e-6 of the largest harmonic
+// amplitude at that observer. Both quadratures are spectrally accurate for
+// these smooth periodic integrands, so their own errors at 256 / 512 nodes
+// and at exact mode's converged sample count are far below that; 1e-6 is
+// what the level criterion of exact mode (0.001 dB on halving, i.e. ~1e-4
+// relative for the coarser estimate, squared by spectral convergence)
+// guarantees with margin.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "heron/acoustics.hpp"
+#include "heron/deck_reader.hpp"
+#include "heron/footprint.hpp"
+#include "test_cases.hpp"
+
+namespace heron::physics_test {
+namespace {
+
+constexpr int kHarmonics = 10;
+constexpr double kRelativeTolerance = 1e-6;
+
+struct Comparison {
+  double worst_relative = 0.0;  // max over k of |dC|, |dS| / max_k P_k
+  int worst_k = 0;
+};
+
+Comparison Compare(const std::vector<double>& C1, const std::vector<double>& S1,
+                   const std::vector<double>& C2, const std::vector<double>& S2) {
+  double scale = 0.0;
+  for (int k = 0; k < kHarmonics; ++k) scale = std::max(scale, std::hypot(C1[k], S1[k]));
+  Comparison out;
+  for (int k = 0; k < kHarmonics; ++k) {
+    const double d = std::max(std::abs(C1[k] - C2[k]), std::abs(S1[k] - S2[k])) / scale;
+    if (d > out.worst_relative) {
+      out.worst_relative = d;
+      out.worst_k = k + 1;
+    }
+  }
+  return out;
+}
+
+// Runs both algorithms on every observer of `rc` (one rotor) and checks them.
+void ExpectAlgorithmsAgree(const RotorCase& rc, const std::string& name) {
+  RunOptions options;  // exact mode, automatic (converged) sample count
+  options.harmonics = kHarmonics;
+  const Footprint fp = EvaluateFootprint(rc, options);
+  const RotorSpectra& spec = fp.rotors.at(0);
+  const Rotor& rotor = rc.rotors.at(0);
+  const std::vector<StationModel> stations = BuildStationModels(rotor);
+  const double T = 2.0 * kPi / (rotor.omega * rotor.num_blades);
+
+  for (std::size_t j = 0; j < rc.observers.size(); ++j) {
+    std::vector<double> Cs(spec.p_cos_pa.begin() + j * kHarmonics,
+                           spec.p_cos_pa.begin() + (j + 1) * kHarmonics);
+    std::vector<double> Ss(spec.p_sin_pa.begin() + j * kHarmonics,
+                           spec.p_sin_pa.begin() + (j + 1) * kHarmonics);
+    std::vector<double> Cr[2], Sr[2];
+    const int counts[2] = {256, 512};
+    for (int i = 0; i < 2; ++i) {
+      std::vector<double> nodes, weights;
+      UniformNodes(T, counts[i], nodes, weights);
+      Cr[i].assign(kHarmonics, 0.0);
+      Sr[i].assign(kHarmonics, 0.0);
+      KernelDiagnostics diagnostics;
+      RetardedTimeSpectrum(rotor, stations, Geometry::kCorrect, rc.c0, rc.observers[j].position,
+                           nodes, weights, kHarmonics, Cr[i].data(), Sr[i].data(), diagnostics);
+      ASSERT_FALSE(diagnostics.emission_failed)
+          << name << ", observer " << j + 1 << ": Newton's emission-time solve must converge";
+      ASSERT_FALSE(diagnostics.non_finite) << name << ", observer " << j + 1;
+    }
+    const Comparison nodes_change = Compare(Cr[1], Sr[1], Cr[0], Sr[0]);
+    std::cout << name << ", observer " << j + 1 << ": exact mode used " << fp.convergence.samples_min
+              << ".." << fp.convergence.samples_max << " samples; retarded 256 vs 512 nodes "
+              << nodes_change.worst_relative;
+    EXPECT_LT(nodes_change.worst_relative, 0.1 * kRelativeTolerance)
+        << name << ", observer " << j + 1
+        << ": the observer-time reference must be converged (256 vs 512 uniform nodes, worst "
+           "harmonic k = "
+        << nodes_change.worst_k << ") before it can judge exact mode";
+    for (int i = 0; i < 2; ++i) {
+      const Comparison c = Compare(Cs, Ss, Cr[i], Sr[i]);
+      std::cout << "; source vs retarded(" << counts[i] << ") " << c.worst_relative << " (k = "
+                << c.worst_k << ")";
+      EXPECT_LT(c.worst_relative, kRelativeTolerance)
+          << name << ", observer " << j + 1 << ": source-time (exact mode) and retarded-time ("
+          << counts[i] << " uniform nodes, Newton emission times) C_k, S_k must agree to "
+          << kRelativeTolerance << " of the largest amplitude; worst at k = " << c.worst_k
+          << ". A difference of O(1) would mean a sign convention (observer drift, mid-period "
+             "origin, 1 - M_r Jacobian, blade offsets) differs between the two";
+    }
+    std::cout << "\n";
+  }
+}
+
+TEST(RetardedVsSourceTime, AgreeOnH151Deck) {
+  const RotorCase rc = ReadDeck(DataPath("h151.deck"));
+  ASSERT_EQ(rc.rotors.size(), 1u);
+  ExpectAlgorithmsAgree(rc, "h151");
+}
+
+// Observers relative to the hub of the forward-flight rotor: below and
+// ahead, on the ground behind, to port, and near the (tilted) rotor plane.
+std::vector<Vec3> ForwardFlightObservers(const Rotor& rotor) {
+  const Vec3& h = rotor.hub_position;
+  const double R = rotor.radius;
+  return {
+      {h[0] + 6 * R, h[1] + 2 * R, h[2] - 8 * R},     // below, ahead
+      {h[0] - 20 * R, h[1] + 5 * R, 0.0},             // on the ground behind
+      {h[0] + 1 * R, h[1] - 10 * R, h[2] - 3 * R},    // to port, below
+      {h[0] + 4 * R, h[1] + 3 * R, h[2] + 0.2 * R},   // near the rotor plane, 5 R out
+      {h[0] - 3 * R, h[1] - 2.5 * R, h[2] - 0.1 * R}, // near the plane, behind to port
+  };
+}
+
+TEST(RetardedVsSourceTime, AgreeInForwardFlightWithLagHingeInboard) {
+  const Rotor rotor = ForwardFlightRotor(/*flap_inboard=*/false);
+  ASSERT_GT(rotor.flap_hinge, rotor.lag_hinge);
+  ExpectAlgorithmsAgree(MakeCase({rotor}, ForwardFlightObservers(rotor)), "forward flight, e_f > e_l");
+}
+
+TEST(RetardedVsSourceTime, AgreeInForwardFlightWithFlapHingeInboard) {
+  const Rotor rotor = ForwardFlightRotor(/*flap_inboard=*/true);
+  ASSERT_LT(rotor.flap_hinge, rotor.lag_hinge);
+  ExpectAlgorithmsAgree(MakeCase({rotor}, ForwardFlightObservers(rotor)), "forward flight, e_f < e_l");
+}
+
+}  // namespace
+}  // namespace heron::physics_test

@@ -1,0 +1,70 @@
+// Results do not depend on the thread count: every observer is computed by
+// one task from read-only Phase I data into its own slots, with no reduction
+// across observers, so 1, 2 and 4 threads must give bitwise-identical
+// harmonics and frequencies. Tolerance: none (exact equality of doubles).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "heron/deck_reader.hpp"
+#include "heron/footprint.hpp"
+#include "test_cases.hpp"
+
+namespace heron::physics_test {
+namespace {
+
+// The h151 rotor heard along a 40-point ground line under the flight path.
+RotorCase GroundLine() {
+  RotorCase rc = ReadDeck(DataPath("h151.deck"));
+  rc.observers.clear();
+  for (int j = 0; j < 40; ++j) {
+    Observer o;
+    o.position = {-300.0 + 15.0 * j, 40.0, 0.0};  // m
+    o.origin = "ground line observer " + std::to_string(j + 1);
+    rc.observers.push_back(o);
+  }
+  return rc;
+}
+
+void ExpectBitwiseEqual(const std::vector<double>& a, const std::vector<double>& b,
+                        const char* what, int threads, Mode mode) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(std::memcmp(&a[i], &b[i], sizeof(double)), 0)
+        << ToString(mode) << " mode, " << what << "[" << i << "]: " << threads
+        << " threads gave " << b[i] << ", 1 thread " << a[i]
+        << "; each observer is computed alone, so the thread count must not change any bit";
+  }
+}
+
+class ThreadCount : public ::testing::TestWithParam<Mode> {};
+
+TEST_P(ThreadCount, ResultIndependentOfThreadCount) {
+  const RotorCase rc = GroundLine();
+  RunOptions options;
+  options.mode = GetParam();
+  options.threads = 1;
+  const Footprint one = EvaluateFootprint(rc, options);
+  ASSERT_EQ(one.rotors.size(), 1u);
+  ASSERT_EQ(one.rotors[0].p_cos_pa.size(), 40u * one.rotors[0].num_harmonics);
+  for (int threads : {2, 4}) {
+    options.threads = threads;
+    const Footprint many = EvaluateFootprint(rc, options);
+    EXPECT_EQ(many.threads, threads);
+    ExpectBitwiseEqual(one.rotors[0].p_cos_pa, many.rotors[0].p_cos_pa, "C_k", threads, options.mode);
+    ExpectBitwiseEqual(one.rotors[0].p_sin_pa, many.rotors[0].p_sin_pa, "S_k", threads, options.mode);
+    ExpectBitwiseEqual(one.rotors[0].frequency_hz, many.rotors[0].frequency_hz, "frequency",
+                       threads, options.mode);
+    ExpectBitwiseEqual(one.rotors[0].retarded_hub, many.rotors[0].retarded_hub, "retarded hub",
+                       threads, options.mode);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, ThreadCount, ::testing::Values(Mode::kExact, Mode::kHeron1),
+                         [](const ::testing::TestParamInfo<Mode>& info) {
+                           return std::string(ToString(info.param));
+                         });
+
+}  // namespace
+}  // namespace heron::physics_test

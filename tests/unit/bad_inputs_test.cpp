@@ -1,0 +1,98 @@
+// Every bad input of tests/data/bad/ (NAME.deck or NAME.toml, one defect
+// each) must be rejected by the readers with an InputError containing each
+// line of NAME.expected. Files named heron1-* are valid cases that only the
+// 1969 mode rejects (ValidateForHeron1); files named phase2-* are readable
+// cases that the later physics checks reject (the CLI test covers those), so
+// here they must read without error.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "heron/config_reader.hpp"
+#include "heron/error.hpp"
+#include "heron/rotor_case.hpp"
+
+namespace heron {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kBad = fs::path(HERON_SOURCE_DIR) / "tests" / "data" / "bad";
+
+bool StartsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+std::vector<std::string> BadInputs() {
+  std::vector<std::string> names;
+  if (!fs::is_directory(kBad)) return names;
+  for (const auto& entry : fs::directory_iterator(kBad)) {
+    const std::string ext = entry.path().extension().string();
+    if (ext == ".deck" || ext == ".toml") names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<std::string> ExpectedLines(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+    if (!line.empty()) lines.push_back(line);
+  }
+  return lines;
+}
+
+TEST(BadInputs, DirectoryHasTheReaderCases) {
+  const auto names = BadInputs();
+  const auto readers = std::count_if(names.begin(), names.end(),
+                                     [](const std::string& n) { return !StartsWith(n, "phase2-"); });
+  EXPECT_GE(readers, 20) << kBad;
+}
+
+class BadInput : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BadInput, IsRejectedWithTheExpectedMessage) {
+  const std::string name = GetParam();
+  const fs::path input = kBad / name;
+  const fs::path expected_file = fs::path(input).replace_extension(".expected");
+  ASSERT_TRUE(fs::exists(expected_file)) << "missing " << expected_file;
+  const auto expected = ExpectedLines(expected_file);
+  ASSERT_FALSE(expected.empty()) << expected_file << " is empty";
+
+  if (StartsWith(name, "phase2-")) {
+    EXPECT_NO_THROW(ReadCase(input.string())) << name << " should fail only after reading";
+    return;
+  }
+  std::string message;
+  try {
+    const RotorCase rotor_case = ReadCase(input.string());
+    if (StartsWith(name, "heron1-")) ValidateForHeron1(rotor_case);
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  ASSERT_FALSE(message.empty()) << name << " was accepted";
+  for (const auto& line : expected)
+    EXPECT_NE(message.find(line), std::string::npos) << "expected: " << line << "\nmessage:  " << message;
+  if (StartsWith(name, "heron1-")) {
+    EXPECT_NO_THROW(ReadCase(input.string())) << name << " must be valid outside --mode heron1";
+  }
+}
+
+std::string TestName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param;
+  std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(DataBad, BadInput, ::testing::ValuesIn(BadInputs()), TestName);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BadInput);
+
+}  // namespace
+}  // namespace heron

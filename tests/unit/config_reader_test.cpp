@@ -1,0 +1,386 @@
+// The TOML case reader: equivalence with the deck, units, defaults, the
+// samples form and every rejection class.
+
+#include "heron/config_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "heron/deck_reader.hpp"
+#include "heron/error.hpp"
+#include "heron/units.hpp"
+
+namespace heron {
+namespace {
+
+const std::string kSource = HERON_SOURCE_DIR;
+
+// A small imperial case; tests derive one-defect variants by replacing text.
+const std::string kSmall = R"(units = "imperial"
+observers = [[-250.0, 250.0, 0.0]]
+[atmosphere]
+speed_of_sound = 1117.0
+[[rotor]]
+rpm = 217.0
+radius = 28.0
+blades = 4
+hub_position = [0.0, 0.0, 200.0]
+[rotor.flap]
+cos = [3.307, 0.316]
+sin = [-0.672]
+[[rotor.station]]
+r_over_R = 0.25
+normal_force = { cos = [147.1, -13.08], sin = [81.15] }
+)";
+
+// `text` with the first occurrence of `from` replaced by `to`.
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test bug: no \"" << from << "\" in the case";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseConfig(text, "case.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+#define EXPECT_REJECTED(text, substring)                                    \
+  do {                                                                      \
+    const std::string message = ErrorOf(text);                              \
+    EXPECT_FALSE(message.empty()) << "accepted, expected: " << (substring); \
+    EXPECT_NE(message.find(substring), std::string::npos)                   \
+        << "message:  " << message << "\nexpected: " << (substring);        \
+  } while (false)
+
+void ExpectSameSeries(const AzimuthSeries& a, const AzimuthSeries& b, const std::string& what) {
+  EXPECT_EQ(a.cos, b.cos) << what;
+  EXPECT_EQ(a.sin, b.sin) << what;
+}
+
+TEST(ConfigReader, H34TomlEqualsH151Deck) {
+  const RotorCase deck = ReadDeck(kSource + "/configs/h151.deck");
+  const RotorCase toml = ReadConfig(kSource + "/configs/h34-level-flight.toml");
+  EXPECT_EQ(toml.source_format, "toml");
+  EXPECT_EQ(toml.title, deck.title);
+  EXPECT_EQ(toml.c0, deck.c0);
+  EXPECT_EQ(toml.rho0, deck.rho0);
+  ASSERT_EQ(toml.rotors.size(), deck.rotors.size());
+  for (std::size_t h = 0; h < deck.rotors.size(); ++h) {
+    const Rotor& a = deck.rotors[h];
+    const Rotor& b = toml.rotors[h];
+    EXPECT_EQ(b.omega, a.omega);
+    EXPECT_EQ(b.radius, a.radius);
+    EXPECT_EQ(b.num_blades, a.num_blades);
+    EXPECT_EQ(b.flap_hinge, a.flap_hinge);
+    EXPECT_EQ(b.lag_hinge, a.lag_hinge);
+    EXPECT_EQ(b.psi0, a.psi0);
+    EXPECT_EQ(b.form, a.form);
+    EXPECT_EQ(b.heron1.M, a.heron1.M);
+    EXPECT_EQ(b.heron1.KSF, a.heron1.KSF);
+    EXPECT_EQ(b.heron1.KSX, a.heron1.KSX);
+    EXPECT_EQ(b.heron1.K1, a.heron1.K1);
+    EXPECT_EQ(b.heron1.K2, a.heron1.K2);
+    EXPECT_EQ(b.hub_position, a.hub_position);
+    EXPECT_EQ(b.hub_velocity, a.hub_velocity);
+    EXPECT_EQ(b.theta0, a.theta0);
+    EXPECT_EQ(b.phi0, a.phi0);
+    EXPECT_EQ(b.theta_dot, a.theta_dot);
+    EXPECT_EQ(b.phi_dot, a.phi_dot);
+    ExpectSameSeries(a.beta, b.beta, "beta");
+    ExpectSameSeries(a.zeta, b.zeta, "zeta");
+    ASSERT_EQ(b.stations.size(), a.stations.size());
+    for (std::size_t n = 0; n < a.stations.size(); ++n) {
+      const std::string at = " station " + std::to_string(n);
+      EXPECT_EQ(b.stations[n].r_over_R, a.stations[n].r_over_R) << at;
+      ExpectSameSeries(a.stations[n].F_N, b.stations[n].F_N, "F_N" + at);
+      ExpectSameSeries(a.stations[n].F_T, b.stations[n].F_T, "F_T" + at);
+      ExpectSameSeries(a.stations[n].eta_N, b.stations[n].eta_N, "eta_N" + at);
+      ExpectSameSeries(a.stations[n].eta_T, b.stations[n].eta_T, "eta_T" + at);
+    }
+  }
+  ASSERT_EQ(toml.observers.size(), deck.observers.size());
+  for (std::size_t j = 0; j < deck.observers.size(); ++j)
+    EXPECT_EQ(toml.observers[j].position, deck.observers[j].position) << "observer " << j;
+  EXPECT_NO_THROW(ValidateForHeron1(toml));
+}
+
+TEST(ConfigReader, OriginsNameTheKeys) {
+  const RotorCase c = ParseConfig(Replace(kSmall, "[[rotor]]\n", "[[rotor]]\nname = \"main\"\n"),
+                                  "case.toml");
+  EXPECT_EQ(c.rotors[0].origin, "case.toml:5: rotor[0] \"main\"");
+  EXPECT_EQ(c.observers[0].origin, "case.toml:2:14: observers[0]");
+  EXPECT_EQ(c.rotors[0].heron1.origin,
+            "case.toml: rotor[0].heron1.azimuth_stations (not given)");
+  try {
+    ValidateForHeron1(c);
+    ADD_FAILURE() << "no [rotor.heron1] accepted for --mode heron1";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "case.toml: rotor[0].heron1.azimuth_stations (not given): azimuth stations M: "
+                 "expected M >= 2 with M/B a whole number for --mode heron1, found M = 0 with "
+                 "B = 4");
+  }
+}
+
+TEST(ConfigReader, DefaultsApply) {
+  const RotorCase c = ParseConfig(kSmall, "case.toml");
+  EXPECT_EQ(c.rho0, 1.225) << "standard sea level density";
+  const Rotor& r = c.rotors[0];
+  EXPECT_EQ(r.flap_hinge, 0.0);
+  EXPECT_EQ(r.lag_hinge, 0.0);
+  EXPECT_EQ(r.psi0, 0.0);
+  EXPECT_EQ(r.hub_velocity, (Vec3{0, 0, 0}));
+  EXPECT_EQ(r.theta0, 0.0);
+  EXPECT_EQ(r.theta_dot, 0.0);
+  EXPECT_EQ(r.form, InputForm::kHarmonics);
+  EXPECT_EQ(r.heron1.K1, 1) << "highest flap harmonic given";
+  EXPECT_EQ(r.heron1.KSF, 1) << "highest force harmonic given";
+  EXPECT_EQ(r.heron1.K2, 0);
+  EXPECT_EQ(r.zeta.cos, std::vector<double>{0.0});
+  EXPECT_EQ(r.stations[0].F_T.cos, std::vector<double>{0.0});
+  EXPECT_EQ(r.stations[0].eta_N.cos, std::vector<double>{0.0});
+  // A sine list shorter than K is padded with zeros.
+  EXPECT_EQ(r.beta.sin, (std::vector<double>{0.0, -0.672 * kRadPerDeg}));
+}
+
+TEST(ConfigReader, SiAndImperialAgree) {
+  const std::string imperial = R"(units = "imperial"
+observers = [[-250.0, 250.0, 10.0]]
+[atmosphere]
+speed_of_sound = 1100.0
+density = 0.002
+[[rotor]]
+rpm = 200
+radius = 25.0
+blades = 2
+flap_hinge_offset = 1.0
+hub_position = [0.0, 0.0, 100.0]
+hub_velocity = [50.0, 0.0, 0.0]
+shaft_pitch = -2.0
+pitch_rate = 1.0
+[rotor.lag]
+cos = [-7.0]
+[[rotor.station]]
+r_over_R = 0.75
+normal_force = { cos = [100.0, 10.0], sin = [5.0] }
+normal_deflection = { cos = [0.1] }
+)";
+  // The same case in SI, converted by hand (0.3048 m/ft, 4.4482216152605 N/lb,
+  // 515.378818 kg/m^3 per slug/ft^3) and with angles in radians.
+  const std::string si = R"(units = "si"
+observers = [[-76.2, 76.2, 3.048]]
+[atmosphere]
+speed_of_sound = 335.28
+density = 1.030757636
+[[rotor]]
+rpm = 200
+radius = 7.62
+blades = 2
+flap_hinge_offset = 0.3048
+hub_position = [0.0, 0.0, 30.48]
+hub_velocity = [15.24, 0.0, 0.0]
+shaft_pitch_rad = -0.03490658503988659
+pitch_rate_rad = 0.017453292519943295
+[rotor.lag]
+cos = [-7.0]
+[[rotor.station]]
+r_over_R = 0.75
+normal_force = { cos = [444.82216152605, 44.482216152605], sin = [22.2411080763025] }
+normal_deflection = { cos = [0.03048] }
+)";
+  const RotorCase a = ParseConfig(imperial, "imperial.toml");
+  const RotorCase b = ParseConfig(si, "si.toml");
+  const auto near = [](double x, double y) { return std::abs(x - y) <= 1e-12 * (1 + std::abs(y)); };
+  EXPECT_PRED2(near, a.c0, b.c0);
+  EXPECT_PRED2(near, a.rho0, b.rho0);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_PRED2(near, a.observers[0].position[i], b.observers[0].position[i]);
+    EXPECT_PRED2(near, a.rotors[0].hub_position[i], b.rotors[0].hub_position[i]);
+    EXPECT_PRED2(near, a.rotors[0].hub_velocity[i], b.rotors[0].hub_velocity[i]);
+  }
+  const Rotor& r = a.rotors[0];
+  const Rotor& s = b.rotors[0];
+  EXPECT_EQ(r.omega, s.omega);
+  EXPECT_PRED2(near, r.radius, s.radius);
+  EXPECT_PRED2(near, r.flap_hinge, s.flap_hinge);
+  EXPECT_PRED2(near, r.theta0, s.theta0);
+  EXPECT_PRED2(near, r.theta_dot, s.theta_dot);
+  EXPECT_EQ(r.zeta.cos, s.zeta.cos) << "lag is in degrees in both systems";
+  for (int k = 0; k <= 1; ++k) {
+    EXPECT_PRED2(near, r.stations[0].F_N.cos[k], s.stations[0].F_N.cos[k]);
+    EXPECT_PRED2(near, r.stations[0].F_N.sin[k], s.stations[0].F_N.sin[k]);
+  }
+  EXPECT_PRED2(near, r.stations[0].eta_N.cos[0], s.stations[0].eta_N.cos[0]);
+  EXPECT_NE(r.radius, 25.0) << "imperial lengths must be converted";
+}
+
+TEST(ConfigReader, SamplesGiveATimeHistory) {
+  std::string text = Replace(kSmall, "cos = [3.307, 0.316]\nsin = [-0.672]",
+                             "samples = [1.0, 2.0, 3.0, 2.0, 1.0, 0.0]");
+  text = Replace(text, "normal_force = { cos = [147.1, -13.08], sin = [81.15] }",
+                 "normal_force = { samples = [100, 100, 100, 100, 100, 100] }");
+  const RotorCase c = ParseConfig(text, "case.toml");
+  const Rotor& r = c.rotors[0];
+  EXPECT_EQ(r.form, InputForm::kTimeHistory);
+  EXPECT_EQ(r.heron1.M, 6) << "M defaults to the samples' length";
+  EXPECT_EQ(r.heron1.K1, 2) << "(M - 1) / 2";
+  EXPECT_EQ(r.heron1.KSF, 2);
+  EXPECT_EQ(r.heron1.origin, "case.toml:11:11: rotor[0].flap.samples");
+  EXPECT_NEAR(r.beta(2.0 * kPi * 2 / 6), 3.0 * kRadPerDeg, 1e-15);
+  EXPECT_NEAR(r.stations[0].F_N(1.0), 100.0 * kNewtonPerPoundForce, 1e-12);
+}
+
+TEST(ConfigReader, ReadCaseChoosesTheReaderByExtension) {
+  EXPECT_EQ(ReadCase(kSource + "/configs/h34-level-flight.toml").source_format, "toml");
+  EXPECT_EQ(ReadCase(kSource + "/configs/h151.deck").source_format, "heron1-deck");
+  try {
+    ReadCase("/nonexistent/case.toml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/case.toml: cannot open: No such file or directory");
+  }
+}
+
+// ---- rejections: each names file:line:column, the key path, the rule and the value.
+
+TEST(ConfigReader, UnknownKeyIsAnError) {
+  EXPECT_REJECTED(Replace(kSmall, "blades = 4", "blade = 4"),
+                  "case.toml:8:1: rotor[0].blade: unknown key; expected one of name, rpm, "
+                  "radius, blades,");
+  EXPECT_REJECTED(Replace(kSmall, "r_over_R", "r_over_r"),
+                  "case.toml:14:1: rotor[0].station[0].r_over_r: unknown key; expected one of "
+                  "r_over_R, normal_force");
+  EXPECT_REJECTED(kSmall + "observers = [[0.0, 0.0, 0.0]]\n",
+                  "case.toml:16:1: rotor[0].station[0].observers: unknown key; expected one of "
+                  "r_over_R, normal_force, tangential_force, normal_deflection, "
+                  "tangential_deflection (top-level keys must come before the first [table] "
+                  "header)");
+}
+
+TEST(ConfigReader, UnknownKeysAreReportedTogether) {
+  const std::string message =
+      ErrorOf(Replace(Replace(kSmall, "blades = 4", "blade = 4"), "rpm", "rmp"));
+  EXPECT_NE(message.find("rotor[0].rmp: unknown key"), std::string::npos) << message;
+  EXPECT_NE(message.find("rotor[0].blade: unknown key"), std::string::npos) << message;
+}
+
+TEST(ConfigReader, RejectsWrongType) {
+  EXPECT_REJECTED(Replace(kSmall, "rpm = 217.0", "rpm = \"217\""),
+                  "case.toml:6:7: rotor[0].rpm: expected a number (rev/min), found a string "
+                  "\"217\"");
+  EXPECT_REJECTED(Replace(kSmall, "blades = 4", "blades = 4.0"),
+                  "case.toml:8:10: rotor[0].blades: expected an integer >= 1, found a float 4");
+  EXPECT_REJECTED(Replace(kSmall, "[rotor.flap]\ncos", "flap = 3.0\n[rotor.flop]\ncos"),
+                  "rotor[0].flap: expected a table, found a float 3");
+}
+
+TEST(ConfigReader, RejectsMissingRequiredKeys) {
+  EXPECT_REJECTED(Replace(kSmall, "radius = 28.0\n", ""),
+                  "case.toml:5:1: rotor[0].radius: expected a number (ft), found no such key");
+  EXPECT_REJECTED(Replace(kSmall, "units = \"imperial\"\n", ""),
+                  "case.toml: units: expected a string, found no such key");
+  EXPECT_REJECTED(Replace(kSmall, "r_over_R = 0.25\n", ""),
+                  "rotor[0].station[0].r_over_R: expected a number, found no such key");
+  EXPECT_REJECTED(Replace(kSmall, "observers = [[-250.0, 250.0, 0.0]]\n", ""),
+                  "case.toml: observers: expected an array of [X0, Y0, Z0] positions, found no "
+                  "such key");
+}
+
+TEST(ConfigReader, RejectsBadUnitsValue) {
+  EXPECT_REJECTED(Replace(kSmall, "\"imperial\"", "\"metric\""),
+                  "case.toml:1:9: units: expected \"si\" (m, N, kg/m^3, m/s) or \"imperial\" "
+                  "(ft, lb, slug/ft^3, ft/s), found \"metric\"");
+}
+
+TEST(ConfigReader, RejectsNonFiniteNumbers) {
+  EXPECT_REJECTED(Replace(kSmall, "radius = 28.0", "radius = nan"),
+                  "case.toml:7:10: rotor[0].radius: expected a finite number, found nan");
+  EXPECT_REJECTED(Replace(kSmall, "[147.1,", "[inf,"),
+                  "rotor[0].station[0].normal_force.cos[0]: expected a finite number, found inf");
+}
+
+TEST(ConfigReader, RejectsValuesOutOfRange) {
+  EXPECT_REJECTED(Replace(kSmall, "r_over_R = 0.25", "r_over_R = 1.25"),
+                  "case.toml:14:12: rotor[0].station[0].r_over_R: expected 0 < r_over_R <= 1, "
+                  "found 1.25");
+  EXPECT_REJECTED(Replace(kSmall, "rpm = 217.0", "rpm = -217.0"),
+                  "case.toml:6:7: rotor[0].rpm: expected rpm > 0, found -217");
+  EXPECT_REJECTED(Replace(kSmall, "blades = 4", "blades = 0"),
+                  "case.toml:8:10: rotor[0].blades: expected an integer >= 1, found an integer 0");
+  EXPECT_REJECTED(Replace(kSmall, "speed_of_sound = 1117.0", "speed_of_sound = 0"),
+                  "atmosphere.speed_of_sound: expected speed_of_sound > 0, found 0");
+  // Validate's check, after conversion: e_f must lie inside the rotor.
+  EXPECT_REJECTED(Replace(kSmall, "blades = 4", "blades = 4\nflap_hinge_offset = 30.0"),
+                  "case.toml:5: rotor[0]: flap hinge offset e_f: expected 0 <= e_f < R");
+}
+
+TEST(ConfigReader, RejectsBadSeries) {
+  EXPECT_REJECTED(Replace(kSmall, "sin = [-0.672]", "sin = [-0.672, 0.1]"),
+                  "case.toml:12:7: rotor[0].flap.sin: expected at most 1 sines b_1..b_K (K + 1 "
+                  "= 2 cosines given), found 2 values");
+  EXPECT_REJECTED(Replace(kSmall, "cos = [3.307, 0.316]", "cos = []"),
+                  "case.toml:11:7: rotor[0].flap.cos: expected a non-empty array of numbers, "
+                  "found an array of 0 element(s)");
+  EXPECT_REJECTED(Replace(kSmall, "sin = [-0.672]", "samples = [1.0]"),
+                  "rotor[0].flap: expected either cos (and sin) or samples, found both");
+  EXPECT_REJECTED(Replace(kSmall, "[rotor.flap]\ncos = [3.307, 0.316]\nsin = [-0.672]",
+                          "[rotor.flap]\nsamples = [1.0, 2.0, 3.0]"),
+                  "rotor[0].station[0].normal_force: expected samples like rotor[0].flap (one "
+                  "form for all of a rotor's data), found cos/sin");
+  EXPECT_REJECTED(Replace(kSmall, "normal_force = { cos = [147.1, -13.08], sin = [81.15] }",
+                          "tangential_force = { cos = [1.0] }"),
+                  "case.toml:13:1: rotor[0].station[0].normal_force: expected a table {cos, "
+                  "sin} or {samples}, found no such key");
+}
+
+TEST(ConfigReader, RejectsInconsistentSamples) {
+  std::string text = Replace(kSmall, "cos = [3.307, 0.316]\nsin = [-0.672]",
+                             "samples = [1.0, 2.0, 3.0, 2.0]");
+  EXPECT_REJECTED(Replace(text, "normal_force = { cos = [147.1, -13.08], sin = [81.15] }",
+                          "normal_force = { samples = [1.0, 2.0, 3.0] }"),
+                  "rotor[0].station[0].normal_force.samples: expected 4 values like "
+                  "rotor[0].flap.samples, found 3 values");
+  text = Replace(text, "normal_force = { cos = [147.1, -13.08], sin = [81.15] }",
+                 "normal_force = { samples = [1.0, 2.0, 3.0, 4.0] }");
+  EXPECT_REJECTED(Replace(text, "[rotor.flap]", "[rotor.heron1]\nazimuth_stations = 8\n[rotor.flap]"),
+                  "case.toml:11:20: rotor[0].heron1.azimuth_stations: expected 4 like the "
+                  "samples of rotor[0].flap, found 8");
+}
+
+TEST(ConfigReader, RejectsHarmonicsBeyondTheDeclaredK) {
+  EXPECT_REJECTED(Replace(kSmall, "[rotor.flap]", "[rotor.heron1]\nflap_harmonics = 0\n[rotor.flap]"),
+                  "rotor[0].flap.cos: expected at most 1 cosines (rotor[0].heron1.flap_harmonics "
+                  "= 0), found 2 values");
+}
+
+TEST(ConfigReader, RejectsBothDegreeAndRadianKeys) {
+  EXPECT_REJECTED(Replace(kSmall, "blades = 4", "blades = 4\nshaft_pitch = 1.0\nshaft_pitch_rad = 0.1"),
+                  "case.toml:10:19: rotor[0].shaft_pitch_rad: expected either shaft_pitch (deg) "
+                  "or shaft_pitch_rad, not both, found both");
+}
+
+TEST(ConfigReader, RejectsTomlSyntaxErrors) {
+  EXPECT_REJECTED(Replace(kSmall, "rpm = 217.0", "rpm = 217.0.0"), "case.toml:6:");
+  EXPECT_REJECTED(Replace(kSmall, "rpm = 217.0", "rpm = 217.0.0"), "invalid TOML");
+}
+
+TEST(ConfigReader, RejectsRotorAsPlainTable) {
+  EXPECT_REJECTED(R"(units = "si"
+observers = [[0.0, 0.0, 0.0]]
+[atmosphere]
+speed_of_sound = 340.0
+[rotor]
+rpm = 200.0
+)",
+                  "case.toml:5:1: rotor: expected an array of tables ([[rotor]]), found a table");
+}
+
+}  // namespace
+}  // namespace heron
