@@ -30,6 +30,7 @@ set(HERON_PHYSICS_TESTS
   physics/threads_test.cpp
   physics/kinematics_test.cpp
   physics/h151_published_test.cpp
+  physics/heron1_baseline_test.cpp
 )
 set(HERON_E2E_TESTS
   e2e/cli_test.cpp

@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev
   python3 python3-numpy python3-h5py
+  libgdal-dev gdal-bin netcdf-bin python3-xarray python3-netcdf4 python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

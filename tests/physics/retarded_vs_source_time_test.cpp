@@ -2,15 +2,17 @@
 //
 // Exact mode (SourceTimeSpectrum, reached through EvaluateFootprint) works in
 // source time: it tabulates one blade over a revolution, finds each sample's
-// arrival time in closed form and integrates p (1 - M_r) e^{-i k w t} dtau.
+// arrival time in closed form and integrates p (dt/dtau) e^{-i k w t} dtau.
 // RetardedTimeSpectrum works in observer time: at each node it finds every
 // blade's and station's emission time by Newton's method, sums the
 // pressures of all blades and takes the discrete Fourier sum. They share
 // only the kinematics and the pressure kernel; the blade sum, the
-// retarded-time relation, the Jacobian 1 - M_r, the observer motion and the
-// phase origin of the harmonics are done differently, so agreement pins the
-// sign conventions of all of them (a wrong sign of the observer drift, the
-// mid-period convention or the Jacobian would show at O(1)).
+// retarded-time relation, the Jacobian dt/dtau = (1 - M_r) / (1 - M_o,r)
+// (M_o,r: the Mach number along the ray of the observer, which moves with
+// the hub), the observer motion and the phase origin of the harmonics are
+// done differently, so agreement pins the conventions of all of them (a
+// wrong sign of the observer drift, the mid-period convention or the
+// Jacobian shows at 1e-2 or more).
 //
 // Tolerance: C_k and S_k (k = 1..10) agree to 1e-6 of the largest harmonic
 // amplitude at that observer. Both quadratures are spectrally accurate for
@@ -99,12 +101,17 @@ void ExpectAlgorithmsAgree(const RotorCase& rc, const std::string& name) {
       const Comparison c = Compare(Cs, Ss, Cr[i], Sr[i]);
       std::cout << "; source vs retarded(" << counts[i] << ") " << c.worst_relative << " (k = "
                 << c.worst_k << ")";
+      const int w = c.worst_k - 1;
+      const double level_change =
+          20.0 * std::log10(std::hypot(Cs[w], Ss[w]) / std::hypot(Cr[i][w], Sr[i][w]));
       EXPECT_LT(c.worst_relative, kRelativeTolerance)
           << name << ", observer " << j + 1 << ": source-time (exact mode) and retarded-time ("
           << counts[i] << " uniform nodes, Newton emission times) C_k, S_k must agree to "
           << kRelativeTolerance << " of the largest amplitude; worst at k = " << c.worst_k
-          << ". A difference of O(1) would mean a sign convention (observer drift, mid-period "
-             "origin, 1 - M_r Jacobian, blade offsets) differs between the two";
+          << ", where exact mode's level is " << level_change
+          << " dB off. A large difference means a convention differs between the two (observer "
+             "drift, mid-period origin, blade offsets, or the Jacobian dt/dtau = (1 - M_r) / "
+             "(1 - M_o,r) of the observer moving with the hub)";
     }
     std::cout << "\n";
   }
