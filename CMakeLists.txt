@@ -20,6 +20,7 @@ enable_language(C)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(tomlplusplus 3 REQUIRED)  # Debian's libtomlplusplus-dev ships a CMake config
 find_package(CLI11 2 REQUIRED CONFIG)
+find_package(GDAL REQUIRED CONFIG)  # Debian libgdal-dev: GDAL::GDAL (heron export, CRS WKT)
 
 add_library(heron_warnings INTERFACE)
 target_compile_options(heron_warnings INTERFACE -Wall -Wextra -Wpedantic
@@ -43,9 +44,12 @@ add_library(heron_core STATIC
   src/acoustics.cpp
   src/spectrum.cpp
   src/footprint.cpp
+  src/output_file.cpp
   src/csv_writer.cpp
   src/hdf5_writer.cpp
   src/report.cpp
+  src/georeference.cpp
+  src/export.cpp
   src/version.cpp
 )
 add_library(heron::core ALIAS heron_core)
@@ -55,7 +59,7 @@ target_compile_features(heron_core PUBLIC cxx_std_20)
 # hdf5::hdf5 (Kitware issue 24206).
 target_link_libraries(heron_core
   PUBLIC Eigen3::Eigen TBB::tbb hdf5::hdf5 hdf5::hdf5_hl
-  PRIVATE heron_warnings tomlplusplus::tomlplusplus)
+  PRIVATE heron_warnings tomlplusplus::tomlplusplus GDAL::GDAL)
 # Only version.cpp reads it, so a version bump recompiles one file.
 set_property(SOURCE src/version.cpp APPEND PROPERTY
              COMPILE_DEFINITIONS HERON_VERSION="${PROJECT_VERSION}")

@@ -1,7 +1,19 @@
-# Benchmarks (STYLE.md): kernel_bench.cpp (BM_ObserverKernel/<sources>) and
-# footprint_bench.cpp (BM_Footprint/<threads>, UseRealTime() because TBB runs
-# on other threads). Built only with -DHERON_BUILD_BENCH=ON; add each program
-# here when its source lands, e.g.
-#   add_executable(kernel_bench kernel_bench.cpp)
-#   target_link_libraries(kernel_bench PRIVATE heron::core heron_warnings benchmark::benchmark_main)
+# Benchmarks (STYLE.md; BENCHMARKS.md for the method and the numbers). Built
+# only with -DHERON_BUILD_BENCH=ON; bench/run.sh builds and runs them all.
+#   kernel_bench     BM_SourceTimeKernel/<K>/<N>, BM_Heron1Kernel, BM_Heron1Baseline
+#   footprint_bench  BM_Footprint/<mode>/<threads> (UseRealTime), Phase I, sweeps
+#   memory_probe     peak resident memory of EvaluateFootprint on a large grid
+# heron1_1969_baseline.cpp is the 1969-algorithm BASELINE, not library code.
 find_package(benchmark REQUIRED)
+
+add_library(heron_bench_common STATIC heron1_1969_baseline.cpp)
+target_link_libraries(heron_bench_common PUBLIC heron::core PRIVATE heron_warnings)
+target_compile_definitions(heron_bench_common PUBLIC HERON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+foreach(name kernel_bench footprint_bench)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE heron_bench_common heron_warnings benchmark::benchmark_main)
+endforeach()
+
+add_executable(memory_probe memory_probe.cpp)
+target_link_libraries(memory_probe PRIVATE heron_bench_common heron_warnings)

@@ -54,36 +54,89 @@ HubRetardation RetardHub(const Rotor& rotor, const Vec3& observer, double c0) {
 
 namespace {
 
-constexpr int kLanes = 8;  // samples processed together: one AVX-512 register of doubles
+// Samples processed together: one vector register of doubles. The kernels are
+// written with GCC's generic vector types (one VecD = kLanes doubles), which
+// the compiler maps onto the target's registers: SSE2 at the x86-64 baseline,
+// AVX or AVX-512 with -march=native. No intrinsics, no library calls. Wider
+// blocks than the registers only spill (measured: BENCHMARKS.md).
+#if defined(__AVX512F__)
+constexpr int kLanes = 8;
+#elif defined(__AVX__)
+constexpr int kLanes = 4;
+#else
+constexpr int kLanes = 2;
+#endif
+typedef double VecD __attribute__((vector_size(kLanes * sizeof(double))));
+typedef std::int64_t VecMask __attribute__((vector_size(kLanes * sizeof(double))));
+// The helpers below pass VecD by value; they have internal linkage and are
+// inlined, so the "ABI changes with AVX-512" note of -Wpsabi does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
 
-// sin and cos by Cody-Waite reduction to |r| <= pi/4 and Taylor polynomials
-// (truncation below 1e-18 there), branch-free so that lane loops vectorise.
+inline VecD Load(const double* p) {
+  VecD v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void Store(double* p, VecD v) { std::memcpy(p, &v, sizeof v); }
+inline VecD Splat(double x) {
+  VecD v;
+  for (int l = 0; l < kLanes; ++l) v[l] = x;
+  return v;
+}
+inline VecD Sqrt(VecD x) {
+  VecD r;
+  for (int l = 0; l < kLanes; ++l) r[l] = std::sqrt(x[l]);
+  return r;
+}
+inline VecD Min(VecD a, VecD b) { return a < b ? a : b; }
+
+constexpr double kTwoOverPi = 0.636619772367581343076;
+// pi/2 in three parts; the first two have 33 significant bits, so n times
+// them is exact for |n| < 2^20.
+constexpr double kPio2a = 1.57079632673412561417e+00;
+constexpr double kPio2b = 6.07710050630396597660e-11;
+constexpr double kPio2c = 2.02226624879595063154e-21;
+constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+
+// Taylor polynomials of sin (odd) and cos (even) on |r| <= pi/4 (truncation
+// below 1e-18 there).
+template <typename T>
+inline void SinCosPolynomials(T r, T& sp, T& cp) {
+  const T r2 = r * r;
+  sp = r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
+       r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0 +
+       r2 * (1.0 / 355687428096000.0)))))))));
+  cp = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
+       r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200.0 +
+       r2 * (1.0 / 20922789888000.0))))))));
+}
+
+// sin and cos by Cody-Waite reduction to |r| <= pi/4, branch-free. The
+// quadrant n mod 4 is taken in double arithmetic (q = n - 4 round(n / 4) in
+// {-2, ..., 2}), so no 64-bit integer lane operation is needed and the
+// vector form vectorises at the SSE2 baseline too.
 inline void SinCosInline(double x, double& s, double& c) {
-  constexpr double kTwoOverPi = 0.636619772367581343076;
-  // pi/2 in three parts; the first two have 33 significant bits, so n times
-  // them is exact for |n| < 2^20.
-  constexpr double kPio2a = 1.57079632673412561417e+00;
-  constexpr double kPio2b = 6.07710050630396597660e-11;
-  constexpr double kPio2c = 2.02226624879595063154e-21;
-  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-  const double shifted = x * kTwoOverPi + kRound;
-  const double n = shifted - kRound;
-  std::int64_t bits;
-  std::memcpy(&bits, &shifted, sizeof bits);  // the low bits of the mantissa hold n
+  const double n = (x * kTwoOverPi + kRound) - kRound;
   const double r = ((x - n * kPio2a) - n * kPio2b) - n * kPio2c;
-  const double r2 = r * r;
-  // 1/n! for the Taylor series of sin (odd) and cos (even).
-  const double sp = r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
-                    r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0 +
-                    r2 * (1.0 / 355687428096000.0)))))))));
-  const double cp = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
-                    r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200.0 +
-                    r2 * (1.0 / 20922789888000.0))))))));
-  const std::int64_t q = bits & 3;
-  const double sv = (q & 1) ? cp : sp;
-  const double cv = (q & 1) ? sp : cp;
-  s = (q & 2) ? -sv : sv;
-  c = ((q + 1) & 2) ? -cv : cv;
+  double sp, cp;
+  SinCosPolynomials(r, sp, cp);
+  const double q = n - 4.0 * ((n * 0.25 + kRound) - kRound);
+  const bool swap = q * q == 1.0;               // q = 1 or 3 (mod 4)
+  const double sv = swap ? cp : sp, cv = swap ? sp : cp;
+  s = (q > 1.5 || q < -0.5) ? -sv : sv;         // q = 2 or 3 (mod 4)
+  c = (q > 0.5 || q < -1.5) ? -cv : cv;         // q = 1 or 2 (mod 4)
+}
+
+inline void SinCosVec(VecD x, VecD& s, VecD& c) {
+  const VecD n = (x * kTwoOverPi + kRound) - kRound;
+  const VecD r = ((x - n * kPio2a) - n * kPio2b) - n * kPio2c;
+  VecD sp, cp;
+  SinCosPolynomials(r, sp, cp);
+  const VecD q = n - 4.0 * ((n * 0.25 + kRound) - kRound);
+  const VecMask swap = q * q == 1.0;
+  const VecD sv = swap ? cp : sp, cv = swap ? sp : cp;
+  s = ((q > 1.5) | (q < -0.5)) ? -sv : sv;
+  c = ((q > 0.5) | (q < -1.5)) ? -cv : cv;
 }
 
 }  // namespace
@@ -113,74 +166,86 @@ void SourceTimeSpectrum(const Rotor& rotor, const SourceTable& table, double c0,
   double* __restrict acc_c = scratch.data();
   double* __restrict acc_s = scratch.data() + static_cast<std::size_t>(kLanes) * K;
   std::fill(scratch.begin(), scratch.begin() + SourceTimeScratchSize(K), 0.0);
+  VecD lane;
+  for (int l = 0; l < kLanes; ++l) lane[l] = l;
   const int N = table.num_samples;
   for (int n = 0; n < table.num_stations; ++n) {
     const std::size_t row = static_cast<std::size_t>(n) * N;
-    const double* __restrict yx = table.yx.data() + row;
-    const double* __restrict yy = table.yy.data() + row;
-    const double* __restrict yz = table.yz.data() + row;
-    const double* __restrict vx = table.vx.data() + row;
-    const double* __restrict vy = table.vy.data() + row;
-    const double* __restrict vz = table.vz.data() + row;
-    const double* __restrict ax = table.ax.data() + row;
-    const double* __restrict ay = table.ay.data() + row;
-    const double* __restrict az = table.az.data() + row;
-    const double* __restrict lx = table.lx.data() + row;
-    const double* __restrict ly = table.ly.data() + row;
-    const double* __restrict lz = table.lz.data() + row;
-    const double* __restrict ldx = table.ldx.data() + row;
-    const double* __restrict ldy = table.ldy.data() + row;
-    const double* __restrict ldz = table.ldz.data() + row;
-    double min_d[kLanes], min_r[kLanes];
-    for (int l = 0; l < kLanes; ++l) {
-      min_d[l] = std::numeric_limits<double>::infinity();
-      min_r[l] = std::numeric_limits<double>::infinity();
-    }
-    for (int q0 = 0; q0 < N; q0 += kLanes) {
-      double weight[kLanes], c1[kLanes], s1[kLanes];
-      for (int l = 0; l < kLanes; ++l) {
-        const int q = q0 + l;
-        const double wx = bx - yx[q], wy = by - yy[q], wz = bz - yz[q];
+    const double* yx = table.yx.data() + row;
+    const double* yy = table.yy.data() + row;
+    const double* yz = table.yz.data() + row;
+    const double* vx = table.vx.data() + row;
+    const double* vy = table.vy.data() + row;
+    const double* vz = table.vz.data() + row;
+    const double* ax = table.ax.data() + row;
+    const double* ay = table.ay.data() + row;
+    const double* az = table.az.data() + row;
+    const double* lx = table.lx.data() + row;
+    const double* ly = table.ly.data() + row;
+    const double* lz = table.lz.data() + row;
+    const double* ldx = table.ldx.data() + row;
+    const double* ldy = table.ldy.data() + row;
+    const double* ldz = table.ldz.data() + row;
+    VecD min_d = Splat(std::numeric_limits<double>::infinity()), min_r = min_d;
+    // U vectors of samples at a time: U independent chains hide the latency
+    // of the square root, the divisions and the recurrence in k.
+    auto block = [&]<int U>(int q0) {
+      VecD wc[U], ws[U], c1[U], s1[U];
+#pragma GCC unroll 1
+      for (int b = 0; b < U; ++b) {
+        const int q = q0 + b * kLanes;
+        const VecD wx = bx - Load(yx + q), wy = by - Load(yy + q), wz = bz - Load(yz + q);
         // (c^2 - V^2) u^2 - 2 (w.V) u - |w|^2 = 0 for the propagation time u;
         // the sum form loses at most one bit for V < c / 2.
-        const double wV = wx * Vx + wy * Vy + wz * Vz, ww = wx * wx + wy * wy + wz * wz;
-        const double u = (wV + std::sqrt(wV * wV + ww * c2mV2)) * inv_c2mV2;
-        const double r = c0 * u, inv_r = 1.0 / r;
-        const double nx = (wx + Vx * u) * inv_r, ny = (wy + Vy * u) * inv_r, nz = (wz + Vz * u) * inv_r;
+        const VecD wV = wx * Vx + wy * Vy + wz * Vz, ww = wx * wx + wy * wy + wz * wz;
+        const VecD u = (wV + Sqrt(wV * wV + ww * c2mV2)) * inv_c2mV2;
+        const VecD r = c0 * u, inv_r = 1.0 / r;
+        const VecD nx = (wx + Vx * u) * inv_r, ny = (wy + Vy * u) * inv_r, nz = (wz + Vz * u) * inv_r;
         // Compact F1A, as CompactLoadingPressure.
-        const double Mr = (nx * vx[q] + ny * vy[q] + nz * vz[q]) * inv_c;
-        const double M2 = (vx[q] * vx[q] + vy[q] * vy[q] + vz[q] * vz[q]) * inv_c * inv_c;
-        const double Mdot_r = (nx * ax[q] + ny * ay[q] + nz * az[q]) * inv_c;
-        const double l_r = nx * lx[q] + ny * ly[q] + nz * lz[q];
-        const double ldot_r = nx * ldx[q] + ny * ldy[q] + nz * ldz[q];
-        const double l_M = (lx[q] * vx[q] + ly[q] * vy[q] + lz[q] * vz[q]) * inv_c;
+        const VecD svx = Load(vx + q), svy = Load(vy + q), svz = Load(vz + q);
+        const VecD slx = Load(lx + q), sly = Load(ly + q), slz = Load(lz + q);
+        const VecD Mr = (nx * svx + ny * svy + nz * svz) * inv_c;
+        const VecD M2 = (svx * svx + svy * svy + svz * svz) * (inv_c * inv_c);
+        const VecD Mdot_r = (nx * Load(ax + q) + ny * Load(ay + q) + nz * Load(az + q)) * inv_c;
+        const VecD l_r = nx * slx + ny * sly + nz * slz;
+        const VecD ldot_r = nx * Load(ldx + q) + ny * Load(ldy + q) + nz * Load(ldz + q);
+        const VecD l_M = (slx * svx + sly * svy + slz * svz) * inv_c;
         // dt / dtau = (1 - M_r) / (1 - M_o,r), with M_o,r = n.V / c of the
         // observer, which moves with the hub; one division gives both inverses.
-        const double D = 1.0 - Mr, E = 1.0 - (nx * Vx + ny * Vy + nz * Vz) * inv_c;
-        const double inv_DE = 1.0 / (D * E), inv_D = E * inv_DE;
-        const double far = (ldot_r + l_r * Mdot_r * inv_D) * inv_c * inv_r;
-        const double near = (l_r * (1.0 - M2) * inv_D - l_M) * inv_r * inv_r;
+        const VecD D = 1.0 - Mr, E = 1.0 - (nx * Vx + ny * Vy + nz * Vz) * inv_c;
+        const VecD inv_DE = 1.0 / (D * E), inv_D = E * inv_DE;
+        const VecD far = (ldot_r + l_r * Mdot_r * inv_D) * inv_c * inv_r;
+        const VecD near = (l_r * (1.0 - M2) * inv_D - l_M) * inv_r * inv_r;
         // p dt / dtau, p = (far + near) / (4 pi D^2).
-        weight[l] = (far + near) * inv_DE * inv_4pi;
-        SinCosInline(w * (q * table.dtau + (u - u_ref)), s1[l], c1[l]);
-        min_d[l] = std::min(min_d[l], D);
-        min_r[l] = std::min(min_r[l], r);
+        const VecD weight = (far + near) * inv_DE * inv_4pi;
+        SinCosVec(w * ((q + lane) * table.dtau + (u - u_ref)), s1[b], c1[b]);
+        min_d = Min(min_d, D);
+        min_r = Min(min_r, r);
+        wc[b] = weight * c1[b];
+        ws[b] = weight * s1[b];
       }
-      // cos and sin of k theta by the angle-addition recurrence in k.
-      double ck[kLanes], sk[kLanes];
-      for (int l = 0; l < kLanes; ++l) { ck[l] = c1[l]; sk[l] = s1[l]; }
+      // weight cos(k theta), weight sin(k theta) by rotation in k (the
+      // angle-addition recurrence applied to the weighted pair). Lane l of
+      // every vector holds samples of the parity of l (kLanes is even).
       for (int k = 0; k < K; ++k) {
-        double* __restrict ac = acc_c + static_cast<std::size_t>(k) * kLanes;
-        double* __restrict as = acc_s + static_cast<std::size_t>(k) * kLanes;
-        for (int l = 0; l < kLanes; ++l) {
-          ac[l] += weight[l] * ck[l];
-          as[l] += weight[l] * sk[l];
-          const double cn = ck[l] * c1[l] - sk[l] * s1[l];
-          sk[l] = sk[l] * c1[l] + ck[l] * s1[l];
-          ck[l] = cn;
+        double* ac = acc_c + static_cast<std::size_t>(k) * kLanes;
+        double* as = acc_s + static_cast<std::size_t>(k) * kLanes;
+        VecD sc = wc[0], ss = ws[0];
+        for (int b = 1; b < U; ++b) { sc += wc[b]; ss += ws[b]; }
+        Store(ac, Load(ac) + sc);
+        Store(as, Load(as) + ss);
+        for (int b = 0; b < U; ++b) {
+          const VecD cn = wc[b] * c1[b] - ws[b] * s1[b];
+          ws[b] = ws[b] * c1[b] + wc[b] * s1[b];
+          wc[b] = cn;
         }
       }
-    }
+    };
+    // Groups of 16 samples, then one of 8 if N is an odd multiple of 8.
+    constexpr int kWide = 16 / kLanes, kNarrow = 8 / kLanes;
+    int q0 = 0;
+    for (; q0 + 16 <= N; q0 += 16) block.template operator()<kWide>(q0);
+    for (; q0 < N; q0 += 8) block.template operator()<kNarrow>(q0);
     double station_d = min_d[0], station_r = min_r[0];
     for (int l = 1; l < kLanes; ++l) {
       station_d = std::min(station_d, min_d[l]);
@@ -300,6 +365,110 @@ int Heron1HarmonicCount(int M, int B) {
   return (M % (2 * B) == 0) ? M / (2 * B) - 1 : M / (2 * B);
 }
 
+namespace {
+
+// heron1 mode, periodic rotors (no pitch or roll rate): shaft -> fixed axes is
+// one constant rotation (eq. 4 at theta0, phi'0, then eq. 5), computed once
+// per call instead of at every evaluation.
+struct ShaftRotation {
+  double R[3][3];
+};
+ShaftRotation ConstantShaftRotation(const Rotor& rotor) {
+  const double theta = rotor.theta0;
+  const double phip = std::atan(std::cos(theta) * std::tan(rotor.phi0));  // phi' (Euler roll)
+  const double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(phip), sp = std::sin(phip);
+  const double chi = Heading(rotor), cc = std::cos(chi), sc = std::sin(chi);
+  // x = Ry(theta) Rx(phi') x' (eq. 4); X = x cos chi + y sin chi,
+  // Y = x sin chi - y cos chi, Z = -z (eq. 5).
+  const double A[3][3] = {{ct, sp * st, cp * st}, {0.0, cp, -sp}, {-st, sp * ct, cp * ct}};
+  ShaftRotation r;
+  for (int j = 0; j < 3; ++j) {
+    r.R[0][j] = cc * A[0][j] + sc * A[1][j];
+    r.R[1][j] = sc * A[0][j] - cc * A[1][j];
+    r.R[2][j] = -A[2][j];
+  }
+  return r;
+}
+
+inline void Rotate(const ShaftRotation& r, const double x[3], double out[3]) {
+  for (int i = 0; i < 3; ++i) out[i] = r.R[i][0] * x[0] + r.R[i][1] * x[1] + r.R[i][2] * x[2];
+}
+
+// Fixed-axes position of a station at source time tau from kk position
+// harmonics, value only (the right-hand side of the fixed-point iteration):
+// one sincos, the recurrence in k shared by x', y', z'.
+inline void Heron1PositionFast(const Rotor& rotor, const ShaftRotation& rot, const Heron1Station& st,
+                               double psi_b, double tau, int kk, double y[3]) {
+  const double psi = psi_b + rotor.omega * tau;
+  double s1, c1;
+  SinCosInline(psi, s1, c1);
+  double x[3] = {st.x[0].cos[0], st.x[1].cos[0], st.x[2].cos[0]};
+  double ck = 1.0, sk = 0.0;
+  for (int k = 1; k <= kk; ++k) {
+    const double cn = ck * c1 - sk * s1;
+    sk = sk * c1 + ck * s1;
+    ck = cn;
+    for (int i = 0; i < 3; ++i) x[i] += st.x[i].cos[k] * ck + st.x[i].sin[k] * sk;
+  }
+  double X[3];
+  Rotate(rot, x, X);
+  for (int i = 0; i < 3; ++i) y[i] = rotor.hub_position[i] + rotor.hub_velocity[i] * tau + X[i];
+}
+
+// The full source state from the truncated model (positions with kx
+// harmonics and two exact derivatives, forces with kf and one), as
+// EvaluateHeron1Source, sharing one sincos and one recurrence.
+inline SourceState Heron1SourceFast(const Rotor& rotor, const ShaftRotation& rot,
+                                    const Heron1Station& st, double psi_b, double tau, int kx, int kf) {
+  const double omega = rotor.omega;
+  const double psi = psi_b + omega * tau;
+  double s1, c1;
+  SinCosInline(psi, s1, c1);
+  double x[3], dx[3] = {0, 0, 0}, ddx[3] = {0, 0, 0}, F[3], dF[3] = {0, 0, 0};
+  for (int i = 0; i < 3; ++i) { x[i] = st.x[i].cos[0]; F[i] = st.F[i].cos[0]; }
+  const int K = std::max(kx, kf);
+  double ck = 1.0, sk = 0.0;
+  for (int k = 1; k <= K; ++k) {
+    const double cn = ck * c1 - sk * s1;
+    sk = sk * c1 + ck * s1;
+    ck = cn;
+    const double kd = k, k2 = kd * kd;
+    if (k <= kx) {
+      for (int i = 0; i < 3; ++i) {
+        const double a = st.x[i].cos[k], b = st.x[i].sin[k], value = a * ck + b * sk;
+        x[i] += value;
+        dx[i] += kd * (b * ck - a * sk);
+        ddx[i] -= k2 * value;
+      }
+    }
+    if (k <= kf) {
+      for (int i = 0; i < 3; ++i) {
+        const double a = st.F[i].cos[k], b = st.F[i].sin[k];
+        F[i] += a * ck + b * sk;
+        dF[i] += kd * (b * ck - a * sk);
+      }
+    }
+  }
+  for (int i = 0; i < 3; ++i) { dx[i] *= omega; ddx[i] *= omega * omega; dF[i] *= omega; }
+  SourceState s;
+  double X[3], Xd[3], Xdd[3], L[3], Ld[3];
+  Rotate(rot, x, X);
+  Rotate(rot, dx, Xd);
+  Rotate(rot, ddx, Xdd);
+  Rotate(rot, F, L);
+  Rotate(rot, dF, Ld);
+  for (int i = 0; i < 3; ++i) {
+    s.y[i] = rotor.hub_position[i] + rotor.hub_velocity[i] * tau + X[i];
+    s.v[i] = rotor.hub_velocity[i] + Xd[i];
+    s.a[i] = Xdd[i];
+    s.l[i] = -L[i];
+    s.ldot[i] = -Ld[i];
+  }
+  return s;
+}
+
+}  // namespace
+
 void Heron1Spectrum(const Rotor& rotor, const Heron1Coefficients& coefficients, double c0,
                     const Vec3& observer, std::span<double> history, double* C, double* S,
                     KernelDiagnostics& diagnostics) {
@@ -312,6 +481,11 @@ void Heron1Spectrum(const Rotor& rotor, const Heron1Coefficients& coefficients, 
   const int KX = coefficients.KX, KF = coefficients.KF;
   const HubRetardation hub = RetardHub(rotor, observer, c0);
   const int N = static_cast<int>(coefficients.stations.size());
+  // Periodic rotors: one constant rotation, value-only positions in the
+  // iteration, one sincos per evaluation (the same model and iteration as
+  // the general path below, which re-evaluates the attitude at every time).
+  const bool periodic = IsPeriodic(rotor);
+  const ShaftRotation rot = periodic ? ConstantShaftRotation(rotor) : ShaftRotation{};
 
   for (int m = 0; m < samples; ++m) {
     const double t = m * dT;
@@ -331,7 +505,11 @@ void Heron1Spectrum(const Rotor& rotor, const Heron1Coefficients& coefficients, 
         for (int iter = 1; !done; ++iter) {
           const double tau0 = tau1;
           double y[3];
-          Heron1Position(rotor, coefficients, n, psi_b, t - tau0, kk, y);
+          if (periodic) {
+            Heron1PositionFast(rotor, rot, coefficients.stations[n], psi_b, t - tau0, kk, y);
+          } else {
+            Heron1Position(rotor, coefficients, n, psi_b, t - tau0, kk, y);
+          }
           const double d[3] = {xo[0] - y[0], xo[1] - y[1], xo[2] - y[2]};
           tau1 = std::sqrt(Dot(d, d)) / c0;
           if (iter > 50) {
@@ -349,7 +527,9 @@ void Heron1Spectrum(const Rotor& rotor, const Heron1Coefficients& coefficients, 
           kk = std::min(kk, KX);
         }
         const double tp = t - tau1;
-        const SourceState s = EvaluateHeron1Source(rotor, coefficients, n, psi_b, tp, KX, KF);
+        const SourceState s =
+            periodic ? Heron1SourceFast(rotor, rot, coefficients.stations[n], psi_b, tp, KX, KF)
+                     : EvaluateHeron1Source(rotor, coefficients, n, psi_b, tp, KX, KF);
         double r_vec[3];
         for (int i = 0; i < 3; ++i) r_vec[i] = xo[i] - s.y[i];
         const double r = std::sqrt(Dot(r_vec, r_vec));
@@ -361,13 +541,28 @@ void Heron1Spectrum(const Rotor& rotor, const Heron1Coefficients& coefficients, 
     history[m] = p;
   }
   // Item 38: C = (2B/M) sum_m p_m cos(m k 2 pi B / M), likewise S.
+  // cos and sin of 2 pi i / (M / B) are tabulated once (i = m k mod M / B).
   const int kmax = Heron1HarmonicCount(M, B);
+  constexpr int kTrigTable = 256;
+  double cos_table[kTrigTable], sin_table[kTrigTable];
+  const bool tabulate = samples <= kTrigTable;
+  for (int i = 0; tabulate && i < samples; ++i) {
+    const double arg = 2.0 * kPi * static_cast<double>(i) / samples;
+    cos_table[i] = std::cos(arg);
+    sin_table[i] = std::sin(arg);
+  }
   for (int k = 1; k <= kmax; ++k) {
     double c = 0.0, s = 0.0;
     for (int m = 0; m < samples; ++m) {
-      const double arg = 2.0 * kPi * static_cast<double>((static_cast<long>(m) * k) % samples) / samples;
-      c += history[m] * std::cos(arg);
-      s += history[m] * std::sin(arg);
+      const long i = (static_cast<long>(m) * k) % samples;
+      if (tabulate) {
+        c += history[m] * cos_table[i];
+        s += history[m] * sin_table[i];
+      } else {
+        const double arg = 2.0 * kPi * static_cast<double>(i) / samples;
+        c += history[m] * std::cos(arg);
+        s += history[m] * std::sin(arg);
+      }
     }
     C[k - 1] = 2.0 * B / M * c;
     S[k - 1] = 2.0 * B / M * s;

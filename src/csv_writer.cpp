@@ -1,15 +1,16 @@
 // CSV output: one row per (rotor or group, observer, harmonic), a plain table
 // that pandas, numpy and spreadsheets read without options.
 
-#include <unistd.h>
-
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
+#include "heron/output_file.hpp"
 #include "heron/writers.hpp"
 
 namespace heron {
@@ -19,55 +20,118 @@ namespace {
   throw std::runtime_error("cannot write " + path + ": " + reason);
 }
 
-void WriteSpectra(std::FILE* f, const RotorCase& rotor_case, const RotorSpectra& s,
-                  const std::string& path) {
-  const std::size_t J = rotor_case.observers.size();
+constexpr const char* kHeader =
+    "rotor,observer,x_m,y_m,z_m,harmonic,frequency_hz,p_cos_pa,p_sin_pa,spl_db\n";
+
+// Every stdio call is checked where it happens, while errno still says why
+// (ENOSPC from a full disk surfaces at the first buffer flush that fails).
+void Check(bool ok, const std::string& path) {
+  if (!ok) Fail(path, std::strerror(errno));
+}
+
+// Rows of one block: observers first + 1 .. first + J of the run.
+void WriteSpectra(std::FILE* f, std::span<const Vec3> positions, std::size_t first,
+                  const RotorSpectra& s, const std::string& path) {
+  const std::size_t J = positions.size();
+  const std::size_t K = static_cast<std::size_t>(s.num_harmonics);
+  for (std::size_t j = 0; j < J; ++j) {
+    const Vec3& x = positions[j];
+    for (std::size_t k = 1; k <= K; ++k) {
+      const std::size_t i = j * K + (k - 1);
+      // %.17g: every double survives the round trip through text.
+      const int n = std::fprintf(f, "%s,%zu,%.17g,%.17g,%.17g,%zu,%.17g,%.17g,%.17g,%.17g\n",
+                                 s.label.c_str(), first + j + 1, x[0], x[1], x[2], k,
+                                 s.frequency_hz[i], s.p_cos_pa[i], s.p_sin_pa[i],
+                                 s.SplDb(static_cast<int>(j), static_cast<int>(k)));
+      Check(n >= 0, path);
+    }
+  }
+}
+
+// Issue 5: no NaN or Inf ever reaches an output file. The engine rejects
+// non-finite results with the observer named; this is the last line of
+// defence, run before a block is written, so a refusal leaves nothing.
+// The one non-finite value a valid case can produce is the level of an
+// exactly zero harmonic (20 log10 0 = -inf), e.g. a rotor with no load.
+void CheckFinite(std::size_t J, std::size_t first, const RotorSpectra& s, const std::string& path) {
   const std::size_t K = static_cast<std::size_t>(s.num_harmonics);
   if (s.frequency_hz.size() != J * K || s.p_cos_pa.size() != J * K || s.p_sin_pa.size() != J * K) {
     Fail(path, "rotor " + s.label + ": spectra are not observers x harmonics");
   }
   for (std::size_t j = 0; j < J; ++j) {
-    const Vec3& x = rotor_case.observers[j].position;
     for (std::size_t k = 1; k <= K; ++k) {
       const std::size_t i = j * K + (k - 1);
-      // %.17g: every double survives the round trip through text.
-      std::fprintf(f, "%s,%zu,%.17g,%.17g,%.17g,%zu,%.17g,%.17g,%.17g,%.17g\n", s.label.c_str(),
-                   j + 1, x[0], x[1], x[2], k, s.frequency_hz[i], s.p_cos_pa[i], s.p_sin_pa[i],
-                   s.SplDb(static_cast<int>(j), static_cast<int>(k)));
+      const double spl = s.SplDb(static_cast<int>(j), static_cast<int>(k));
+      const struct {
+        const char* name;
+        double value;
+      } columns[] = {{"frequency_hz", s.frequency_hz[i]},
+                     {"p_cos_pa", s.p_cos_pa[i]},
+                     {"p_sin_pa", s.p_sin_pa[i]},
+                     {"spl_db", spl}};
+      for (const auto& c : columns) {
+        if (std::isfinite(c.value)) continue;
+        const char* text = std::isnan(c.value) ? "nan" : c.value > 0 ? "inf" : "-inf";
+        std::string why = std::string(c.name) + " = " + text;
+        if (std::string_view(c.name) == "spl_db" && s.p_cos_pa[i] == 0 && s.p_sin_pa[i] == 0)
+          why += " (the harmonic is exactly zero: has the rotor any load?)";
+        Fail(path, "rotor " + s.label + ", observer " + std::to_string(first + j + 1) +
+                       ", harmonic " + std::to_string(k) + ": " + why +
+                       "; non-finite values are never written");
+      }
     }
   }
 }
 
 }  // namespace
 
+struct CsvFootprintWriter::State {
+  std::string path;
+  AtomicOutputFile out;
+  std::FILE* f = nullptr;
+  explicit State(const std::string& target) : path(target), out(target) {}
+  ~State() {
+    if (f != nullptr) std::fclose(f);  // ~AtomicOutputFile then removes the temporary file
+  }
+};
+
+CsvFootprintWriter::CsvFootprintWriter(const std::string& path)
+    : state_(std::make_unique<State>(path)) {
+  // Written beside the target, then renamed (AtomicOutputFile): a reader
+  // never sees half a file, an existing target survives a failure, and an
+  // interrupted run leaves no temporary file.
+  state_->f = std::fopen(state_->out.temp_path().c_str(), "w");
+  if (state_->f == nullptr) Fail(path, std::strerror(errno));
+  Check(std::fputs(kHeader, state_->f) >= 0, path);
+}
+
+CsvFootprintWriter::~CsvFootprintWriter() = default;
+
+void CsvFootprintWriter::WriteBlock(std::span<const Vec3> positions, std::size_t first,
+                                    const Footprint& block) {
+  const std::string& path = state_->path;
+  for (const auto& s : block.rotors) CheckFinite(positions.size(), first, s, path);
+  for (const auto& s : block.groups) CheckFinite(positions.size(), first, s, path);
+  for (const auto& s : block.rotors) WriteSpectra(state_->f, positions, first, s, path);
+  for (const auto& s : block.groups) WriteSpectra(state_->f, positions, first, s, path);
+}
+
+void CsvFootprintWriter::Finish() {
+  State& s = *state_;
+  Check(std::fflush(s.f) == 0 && std::ferror(s.f) == 0, s.path);
+  // fclose writes what is still buffered: a full disk can show up here too.
+  const int closed = std::fclose(s.f);
+  s.f = nullptr;
+  if (closed != 0) Fail(s.path, std::strerror(errno));
+  s.out.Commit();
+}
+
 void WriteCsv(const RotorCase& rotor_case, const Footprint& footprint, const std::string& path) {
-  // Written beside the target, then renamed: a reader never sees half a file
-  // and an existing target survives a failure.
-  const std::string temp = path + ".tmp." + std::to_string(::getpid());
-  std::FILE* f = std::fopen(temp.c_str(), "w");
-  if (f == nullptr) Fail(path, std::strerror(errno));
-  try {
-    std::fputs("rotor,observer,x_m,y_m,z_m,harmonic,frequency_hz,p_cos_pa,p_sin_pa,spl_db\n", f);
-    for (const auto& s : footprint.rotors) WriteSpectra(f, rotor_case, s, path);
-    for (const auto& s : footprint.groups) WriteSpectra(f, rotor_case, s, path);
-    if (std::ferror(f) != 0) Fail(path, std::strerror(errno));
-  } catch (...) {
-    std::fclose(f);
-    std::remove(temp.c_str());
-    throw;
-  }
-  // fclose flushes: a full disk shows up here.
-  if (std::fclose(f) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temp.c_str());
-    Fail(path, reason);
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::remove(temp.c_str());
-    Fail(path, ec.message());
-  }
+  std::vector<Vec3> positions;
+  for (const Observer& o : rotor_case.observers) positions.push_back(o.position);
+  CsvFootprintWriter writer(path);
+  writer.WriteBlock(positions, 0, footprint);
+  writer.Finish();
 }
 
 }  // namespace heron

@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
@@ -116,14 +117,15 @@ std::string FormatDouble(double v, const char* format = "%.4g") {
 
 // Turns the first kernel diagnostic (lowest observer, then rotor) into an
 // input error: the case asks for something outside the model.
-void CheckDiagnostics(const RotorCase& rc, const std::vector<ObserverOutcome>& outcomes) {
+void CheckDiagnostics(const RotorCase& rc, const std::vector<ObserverOutcome>& outcomes,
+                      std::size_t J, const ObserverNamer& name_of) {
   const int H = static_cast<int>(rc.rotors.size());
-  for (std::size_t j = 0; j < rc.observers.size(); ++j) {
+  for (std::size_t j = 0; j < J; ++j) {
     for (int h = 0; h < H; ++h) {
       const KernelDiagnostics& d = outcomes[j * H + h].diagnostics;
       const Rotor& rotor = rc.rotors[h];
-      const std::string where = rc.observers[j].origin.empty() ? rc.source_name : rc.observers[j].origin;
-      const std::string who = "observer " + std::to_string(j + 1) + ", rotor " + std::to_string(h + 1);
+      const auto [name, where] = name_of(j);
+      const std::string who = name + ", rotor " + std::to_string(h + 1);
       if (d.emission_failed) {
         ThrowInputError(where, who + ", station " + std::to_string(d.emission_failed_station + 1),
                         "an emission time (retarded-time iteration converging)", "no convergence");
@@ -163,11 +165,11 @@ RotorSpectra MakeSpectra(const Rotor& rotor, int h, int K, std::size_t J) {
 
 // Rotors with one blade-passage frequency (relative 1e-9) add coherently: their
 // observer-time windows coincide, so C and S add.
-std::vector<RotorSpectra> CombineGroups(const RotorCase& rc, const std::vector<RotorSpectra>& rotors) {
+std::vector<RotorSpectra> CombineGroups(const RotorCase& rc, const std::vector<RotorSpectra>& rotors,
+                                        std::size_t J) {
   std::vector<RotorSpectra> groups;
   const int H = static_cast<int>(rotors.size());
   std::vector<bool> taken(H, false);
-  const std::size_t J = rc.observers.size();
   for (int h = 0; h < H; ++h) {
     if (taken[h]) continue;
     std::vector<int> members = {h};
@@ -207,7 +209,13 @@ std::vector<RotorSpectra> CombineGroups(const RotorCase& rc, const std::vector<R
 
 }  // namespace
 
-Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
+struct PhaseOne {
+  RunOptions options;
+  Geometry geometry = Geometry::kCorrect;
+  std::vector<RotorPhaseOne> rotors;
+};
+
+std::shared_ptr<const PhaseOne> ComputePhaseOne(const RotorCase& rc, const RunOptions& options) {
   if (options.harmonics < 1) throw std::invalid_argument("harmonics must be >= 1");
   if (options.as_printed && options.mode != Mode::kHeron1) {
     throw std::invalid_argument("--as-printed applies to --mode heron1 only");
@@ -216,22 +224,15 @@ Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
     throw std::invalid_argument("--samples must be a multiple of 8, at least 16");
   }
   if (options.mode == Mode::kHeron1) ValidateForHeron1(rc);
-  const auto start = std::chrono::steady_clock::now();
-  const Geometry geometry = options.as_printed ? Geometry::kAsPrinted1969 : Geometry::kCorrect;
+  auto phase_one = std::make_shared<PhaseOne>();
+  phase_one->options = options;
+  phase_one->geometry = options.as_printed ? Geometry::kAsPrinted1969 : Geometry::kCorrect;
+  const Geometry geometry = phase_one->geometry;
   const int H = static_cast<int>(rc.rotors.size());
-  const std::size_t J = rc.observers.size();
-
-  std::unique_ptr<tbb::global_control> limit;
-  if (options.threads > 0) {
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  options.threads);
-  }
-
-  // Phase I: computed once, read-only below.
-  std::vector<RotorPhaseOne> phase_one(H);
+  phase_one->rotors.resize(H);
   for (int h = 0; h < H; ++h) {
     const Rotor& rotor = rc.rotors[h];
-    RotorPhaseOne& p1 = phase_one[h];
+    RotorPhaseOne& p1 = phase_one->rotors[h];
     p1.periodic = IsPeriodic(rotor);
     if (options.mode == Mode::kHeron1) {
       p1.coefficients = ComputeHeron1Coefficients(rotor, geometry);
@@ -262,11 +263,30 @@ Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
       p1.levels.push_back(std::move(finest));
     }
   }
+  return phase_one;
+}
+
+ThreadScope::ThreadScope(int threads) {
+  if (threads > 0) {
+    limit_ = std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                   threads);
+  }
+  threads_ = threads > 0 ? threads : tbb::info::default_concurrency();
+}
+
+Footprint EvaluateObservers(const RotorCase& rc, const PhaseOne& phase_one,
+                            std::span<const Vec3> positions, const ObserverNamer& name_of) {
+  const RunOptions& options = phase_one.options;
+  const Geometry geometry = phase_one.geometry;
+  const auto start = std::chrono::steady_clock::now();
+  const int H = static_cast<int>(rc.rotors.size());
+  const std::size_t J = positions.size();
 
   Footprint fp;
   fp.mode = options.mode;
   fp.as_printed = options.as_printed;
-  for (int h = 0; h < H; ++h) fp.rotors.push_back(MakeSpectra(rc.rotors[h], h, phase_one[h].num_harmonics, J));
+  for (int h = 0; h < H; ++h)
+    fp.rotors.push_back(MakeSpectra(rc.rotors[h], h, phase_one.rotors[h].num_harmonics, J));
   std::vector<ObserverOutcome> outcomes(J * H);
 
   // Phase II: each observer is computed by one task from read-only Phase I
@@ -274,17 +294,17 @@ Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
   auto evaluate = [&](const tbb::blocked_range<std::size_t>& range) {
     int kmax = 1, hist = 1;
     for (int h = 0; h < H; ++h) {
-      kmax = std::max(kmax, phase_one[h].num_harmonics);
+      kmax = std::max(kmax, phase_one.rotors[h].num_harmonics);
       hist = std::max(hist, rc.rotors[h].heron1.M);
     }
     std::vector<double> C(kmax), S(kmax), C2(kmax), S2(kmax), history(hist);
     std::vector<double> scratch(SourceTimeScratchSize(kmax));
     std::vector<double> nodes, weights;
     for (std::size_t j = range.begin(); j != range.end(); ++j) {
-      const Vec3& x0 = rc.observers[j].position;
+      const Vec3& x0 = positions[j];
       for (int h = 0; h < H; ++h) {
         const Rotor& rotor = rc.rotors[h];
-        const RotorPhaseOne& p1 = phase_one[h];
+        const RotorPhaseOne& p1 = phase_one.rotors[h];
         ObserverOutcome& out = outcomes[j * H + h];
         const int K = p1.num_harmonics;
         if (options.mode == Mode::kHeron1) {
@@ -339,10 +359,13 @@ Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
       }
     }
   };
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, J, 1), evaluate);
-  CheckDiagnostics(rc, outcomes);
+  // An arena of the requested size, so that N threads really run even beyond
+  // the core count (ThreadScope lifts TBB's worker limit to match).
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, J, 1), evaluate); });
+  CheckDiagnostics(rc, outcomes, J, name_of);
 
-  fp.groups = CombineGroups(rc, fp.rotors);
+  fp.groups = CombineGroups(rc, fp.rotors, J);
 
   ConvergenceSummary& cs = fp.convergence;
   cs.samples_min = std::numeric_limits<int>::max();
@@ -352,22 +375,50 @@ Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
     if (std::isfinite(o.change_db)) cs.max_change_db = std::max(cs.max_change_db, o.change_db);
   }
   if (outcomes.empty()) cs.samples_min = 0;
-  if (options.mode == Mode::kHeron1) {
-    cs.criterion = "heron1: 1969 discretisation, M/B samples per period (" +
-                   std::to_string(cs.samples_min) + ".." + std::to_string(cs.samples_max) +
-                   "), retarded time to 1e-5 s";
-    cs.max_change_db = 0.0;
-  } else {
-    cs.criterion = "exact: " + std::to_string(cs.samples_min) + ".." + std::to_string(cs.samples_max) +
-                   " samples per revolution; largest level change on halving them " +
-                   FormatDouble(cs.max_change_db, "%.2e") + " dB (criterion " +
-                   FormatDouble(kConvergenceDb, "%g") + " dB for harmonics within " +
-                   FormatDouble(kLevelWindowDb, "%g") + " dB of the strongest)";
-    if (cs.max_change_db > kConvergenceDb) cs.criterion += " NOT CONVERGED";
-  }
-  fp.threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  if (options.mode == Mode::kHeron1) cs.max_change_db = 0.0;
+  cs.criterion = DescribeConvergence(options.mode, cs);
+  fp.threads = arena.max_concurrency();
   fp.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return fp;
+}
+
+void MergeConvergence(ConvergenceSummary& total, const ConvergenceSummary& block, Mode mode) {
+  if (block.samples_max == 0) return;
+  if (total.samples_max == 0) {
+    total = block;
+  } else {
+    total.samples_min = std::min(total.samples_min, block.samples_min);
+    total.samples_max = std::max(total.samples_max, block.samples_max);
+    total.max_change_db = std::max(total.max_change_db, block.max_change_db);
+  }
+  total.criterion = DescribeConvergence(mode, total);
+}
+
+std::string DescribeConvergence(Mode mode, const ConvergenceSummary& cs) {
+  const std::string range = std::to_string(cs.samples_min) + ".." + std::to_string(cs.samples_max);
+  if (mode == Mode::kHeron1) {
+    return "heron1: 1969 discretisation, M/B samples per period (" + range +
+           "), retarded time to 1e-5 s";
+  }
+  std::string text = "exact: " + range +
+                     " samples per revolution (or observer-time nodes for rotors with pitch/roll "
+                     "rates); largest level change on halving them " +
+                     FormatDouble(cs.max_change_db, "%.2e") + " dB (criterion " +
+                     FormatDouble(kConvergenceDb, "%g") + " dB for harmonics within " +
+                     FormatDouble(kLevelWindowDb, "%g") + " dB of the strongest)";
+  if (cs.max_change_db > kConvergenceDb) text += " NOT CONVERGED";
+  return text;
+}
+
+Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
+  const ThreadScope threads(options.threads);
+  const auto phase_one = ComputePhaseOne(rc, options);
+  std::vector<Vec3> positions;
+  for (const Observer& o : rc.observers) positions.push_back(o.position);
+  return EvaluateObservers(rc, *phase_one, positions, [&](std::size_t j) {
+    return std::make_pair("observer " + std::to_string(j + 1),
+                          rc.observers[j].origin.empty() ? rc.source_name : rc.observers[j].origin);
+  });
 }
 
 }  // namespace heron

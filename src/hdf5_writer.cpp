@@ -1,47 +1,61 @@
-// HDF5 output (layout in README.md): the case and run description as root
-// attributes, observer positions on an `observer` dimension scale, and one
-// group `rotor_<label>` per rotor or coherent group with (observer, harmonic)
-// arrays. Every dataset has `units` and `long_name`, and dimension scales
-// make the file readable as netCDF-4 (xarray, ncdump).
+// HDF5 output, readable as netCDF-4 with CF-1.8 attributes; the layout is
+// docs/OUTPUT-FORMAT.md. Results arrive block by block and go straight into
+// chunked, deflated datasets, so memory stays bounded for any grid.
 
 #include <hdf5.h>
 #include <hdf5_hl.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
+#include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "heron/georeference.hpp"
+#include "heron/output_file.hpp"
+#include "heron/spectrum.hpp"
+#include "heron/units.hpp"
 #include "heron/writers.hpp"
 
 namespace heron {
 namespace {
 
+// netCDF's default fill value for doubles: marks harmonics a source does not
+// have and levels of exactly zero amplitude.
+constexpr double kFill = 9.969209968386869e36;
+
 // Owns one HDF5 identifier and closes it with the matching H5?close.
 class Handle {
  public:
+  Handle() = default;
   Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  Handle(Handle&& other) noexcept : id_(std::exchange(other.id_, -1)), close_(other.close_) {}
+  Handle(Handle&& other) noexcept
+      : id_(std::exchange(other.id_, H5I_INVALID_HID)), close_(other.close_) {}
+  Handle& operator=(Handle&& other) noexcept {
+    if (this != &other) {
+      Reset();
+      id_ = std::exchange(other.id_, H5I_INVALID_HID);
+      close_ = other.close_;
+    }
+    return *this;
+  }
   Handle(const Handle&) = delete;
   Handle& operator=(const Handle&) = delete;
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
+  ~Handle() { Reset(); }
+  void Reset() {
+    if (id_ >= 0 && close_ != nullptr) close_(id_);
+    id_ = H5I_INVALID_HID;
   }
   operator hid_t() const { return id_; }
 
  private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
+  hid_t id_ = H5I_INVALID_HID;
+  herr_t (*close_)(hid_t) = nullptr;
 };
 
-// The most specific message on HDF5's error stack (e.g. "unable to open
-// file: ... error message = 'Permission denied'").
+// The most specific message on HDF5's error stack.
 std::string HdfReason() {
   std::string reason;
   H5Ewalk2(
@@ -54,188 +68,473 @@ std::string HdfReason() {
   return reason.empty() ? "HDF5 library error" : reason;
 }
 
-class Hdf5File {
- public:
-  explicit Hdf5File(std::string target) : target_(std::move(target)) {}
+std::string SourceTag(const RotorSpectra& s) {
+  if (s.members.size() == 1) return "rotor" + std::to_string(s.members[0] + 1);
+  std::string tag = "rotors";
+  for (std::size_t i = 0; i < s.members.size(); ++i) {
+    if (i > 0) tag += '_';
+    tag += std::to_string(s.members[i] + 1);
+  }
+  return tag;
+}
 
-  // Throws, naming the target file, what was being written and why.
+}  // namespace
+
+struct Hdf5FootprintWriter::State {
+  std::string target;
+  const RotorCase* rotor_case = nullptr;
+  AtomicOutputFile output;
+  Handle file;
+
+  // The set being written.
+  Handle group;
+  ObserverSetKind kind = ObserverSetKind::kList;
+  std::size_t nx = 0, ny = 0, n = 0;  // grid shape, or n observers
+  bool created = false;
+  int kmax = 0;
+  std::vector<std::string> set_names;
+  struct Source {
+    std::string tag;
+    bool independent = true;  // not a member of a coherent group
+    Handle spl, p_cos, p_sin, frequency, oaspl, dba, hub[3], mach;
+  };
+  std::vector<Source> sources;
+  Handle total_oaspl, total_dba;
+  Handle x_scale, y_scale, harmonic_scale, observer_scale;
+
+  explicit State(const std::string& path) : target(path), output(path) {}
+
   hid_t Check(hid_t result, const std::string& what) const {
-    if (result < 0) {
-      throw std::runtime_error("cannot write " + target_ + ": " + what + ": " + HdfReason());
-    }
+    if (result < 0) throw std::runtime_error("cannot write " + target + ": " + what + ": " + HdfReason());
     return result;
   }
-
   void StringAttribute(hid_t obj, const char* name, const std::string& value) const {
-    Check(H5LTset_attribute_string(obj, ".", name, value.c_str()),
-          std::string("attribute ") + name);
+    Check(H5LTset_attribute_string(obj, ".", name, value.c_str()), std::string("attribute ") + name);
   }
   void IntAttribute(hid_t obj, const char* name, const std::vector<int>& values) const {
     Check(H5LTset_attribute_int(obj, ".", name, values.data(), values.size()),
           std::string("attribute ") + name);
   }
-  void DoubleAttribute(hid_t obj, const char* name, double value) const {
-    Check(H5LTset_attribute_double(obj, ".", name, &value, 1), std::string("attribute ") + name);
+  void DoubleAttribute(hid_t obj, const char* name, const std::vector<double>& values) const {
+    Check(H5LTset_attribute_double(obj, ".", name, values.data(), values.size()),
+          std::string("attribute ") + name);
   }
 
-  // A dataset of `rows` (x `cols` when cols > 0) doubles or ints, with its
-  // units and long name; the caller attaches dimension scales.
-  template <typename T>
-  Handle Dataset(hid_t loc, const char* name, hsize_t rows, hsize_t cols,
-                 const std::vector<T>& data, const char* units,
-                 const std::string& long_name) const {
-    const bool is_double = std::is_same_v<T, double>;
-    const hsize_t dims[2] = {rows, cols};
-    const Handle space(Check(H5Screate_simple(cols > 0 ? 2 : 1, dims, nullptr), name), H5Sclose);
-    const hid_t file_type = is_double ? H5T_IEEE_F64LE : H5T_STD_I32LE;
-    const hid_t memory_type = is_double ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT;
-    Handle set(
-        Check(H5Dcreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name),
-        H5Dclose);
-    if (!data.empty()) {
-      Check(H5Dwrite(set, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), name);
+  // A chunked, deflated dataset of doubles (or int32 when `integer`) with
+  // units, long_name and (for data) _FillValue.
+  Handle Create(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims,
+                const char* units, const std::string& long_name, bool fill, bool integer = false) const {
+    const int rank = static_cast<int>(dims.size());
+    const Handle space(Check(H5Screate_simple(rank, dims.data(), nullptr), name), H5Sclose);
+    const Handle dcpl(Check(H5Pcreate(H5P_DATASET_CREATE), name), H5Pclose);
+    // Chunks of at most 1 x 64 x 256: one harmonic of a map tile.
+    std::vector<hsize_t> chunk(dims);
+    if (rank >= 1) chunk[rank - 1] = std::min<hsize_t>(dims[rank - 1], rank == 1 ? 16384 : 256);
+    if (rank >= 2) chunk[rank - 2] = std::min<hsize_t>(dims[rank - 2], rank == 2 && !fill ? 64 : 64);
+    if (rank == 3) chunk[0] = 1;
+    if (rank == 2 && kind != ObserverSetKind::kGrid) {
+      chunk[0] = 1;
+      chunk[1] = std::min<hsize_t>(dims[1], 16384);
     }
+    bool empty = false;
+    for (hsize_t d : dims) empty = empty || d == 0;
+    if (!empty) {
+      Check(H5Pset_chunk(dcpl, rank, chunk.data()), name);
+      Check(H5Pset_shuffle(dcpl), name);
+      Check(H5Pset_deflate(dcpl, 4), name);
+    }
+    const hid_t type = integer ? H5T_STD_I32LE : H5T_IEEE_F64LE;
+    if (fill && !integer) Check(H5Pset_fill_value(dcpl, H5T_NATIVE_DOUBLE, &kFill), name);
+    Handle set(Check(H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), name),
+               H5Dclose);
     StringAttribute(set, "units", units);
     StringAttribute(set, "long_name", long_name);
+    if (fill && !integer) DoubleAttribute(set, "_FillValue", {kFill});
     return set;
   }
 
-  void Attach(hid_t set, hid_t scale, unsigned dim, const char* name) const {
-    Check(H5DSattach_scale(set, scale, dim), std::string("dimension scale of ") + name);
+  // Writes `data` (row-major over `count`) at `start` of dataset `set`.
+  template <typename T>
+  void Write(hid_t set, const std::vector<hsize_t>& start, const std::vector<hsize_t>& count,
+             const std::vector<T>& data, const std::string& name) const {
+    hsize_t total = 1;
+    for (hsize_t c : count) total *= c;
+    if (total == 0) return;
+    const Handle file_space(Check(H5Dget_space(set), name), H5Sclose);
+    Check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), name);
+    const Handle memory_space(
+        Check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), name), H5Sclose);
+    const hid_t type = std::is_same_v<T, int> ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
+    Check(H5Dwrite(set, type, memory_space, file_space, H5P_DEFAULT, data.data()), name);
   }
 
-  const std::string& target() const { return target_; }
+  void Attach(hid_t set, hid_t scale, unsigned dim, const std::string& name) const {
+    Check(H5DSattach_scale(set, scale, dim), "dimension scale of " + name);
+  }
+  // Attaches the set's spatial dimensions (and harmonic first when 3-D / 2-D by harmonic).
+  void AttachSpatial(hid_t set, bool by_harmonic, const std::string& name) const {
+    unsigned d = 0;
+    if (by_harmonic) Attach(set, harmonic_scale, d++, name);
+    if (kind == ObserverSetKind::kGrid) {
+      Attach(set, y_scale, d++, name);
+      Attach(set, x_scale, d, name);
+    } else {
+      Attach(set, observer_scale, d, name);
+    }
+  }
+  std::vector<hsize_t> Spatial(bool by_harmonic) const {
+    std::vector<hsize_t> dims;
+    if (by_harmonic) dims.push_back(static_cast<hsize_t>(kmax));
+    if (kind == ObserverSetKind::kGrid) {
+      dims.push_back(ny);
+      dims.push_back(nx);
+    } else {
+      dims.push_back(n);
+    }
+    return dims;
+  }
 
- private:
-  std::string target_;
+  void DataAttributes(hid_t set, bool list_coordinates) const {
+    if (rotor_case->georeference) StringAttribute(set, "grid_mapping", "crs");
+    if (list_coordinates) StringAttribute(set, "coordinates", "x y z");
+  }
+
+  void CreateVariables(const Footprint& block) {
+    std::vector<const RotorSpectra*> all;
+    for (const auto& s : block.rotors) all.push_back(&s);
+    for (const auto& s : block.groups) all.push_back(&s);
+    kmax = 0;
+    for (const RotorSpectra* s : all) kmax = std::max(kmax, s->num_harmonics);
+    std::vector<int> harmonics(kmax);
+    std::iota(harmonics.begin(), harmonics.end(), 1);
+    harmonic_scale = Create(group, "harmonic", {static_cast<hsize_t>(kmax)}, "1",
+                            "blade-passage harmonic number k", false, true);
+    Write(harmonic_scale, {0}, {static_cast<hsize_t>(kmax)}, harmonics, "harmonic");
+    Check(H5DSset_scale(harmonic_scale, "harmonic"), "harmonic scale");
+
+    const bool list = kind != ObserverSetKind::kGrid;
+    std::string tags;
+    for (const RotorSpectra* s : all) {
+      Source src;
+      src.tag = SourceTag(*s);
+      if (s->members.size() == 1) {
+        for (const auto& g : block.groups)
+          if (std::find(g.members.begin(), g.members.end(), s->members[0]) != g.members.end())
+            src.independent = false;
+      }
+      tags += (tags.empty() ? "" : ",") + src.tag;
+      const std::string& t = src.tag;
+      StringAttribute(group, (t + "_label").c_str(), s->label);
+      std::vector<int> members;
+      for (int m : s->members) members.push_back(m + 1);
+      IntAttribute(group, (t + "_members").c_str(), members);
+      DoubleAttribute(group, (t + "_blade_passage_frequency_hz").c_str(), {s->blade_passage_hz});
+      IntAttribute(group, (t + "_num_harmonics").c_str(), {s->num_harmonics});
+      const std::string who = s->members.size() == 1 ? "rotor " + s->label : "rotors " + s->label + " (coherent sum)";
+      src.spl = Create(group, "spl_" + t, Spatial(true), "dB", "sound pressure level of harmonic k re 20 uPa, rms, " + who, true);
+      DoubleAttribute(src.spl, "reference_pressure_pa", {kReferencePressurePa});
+      src.p_cos = Create(group, "p_cos_" + t, Spatial(true), "Pa", "cosine coefficient C_k of the acoustic pressure, " + who, true);
+      src.p_sin = Create(group, "p_sin_" + t, Spatial(true), "Pa", "sine coefficient S_k of the acoustic pressure, " + who, true);
+      src.frequency = Create(group, "frequency_" + t, Spatial(true), "Hz", "frequency of harmonic k heard by a fixed observer (Doppler-shifted), " + who, true);
+      src.oaspl = Create(group, "oaspl_" + t, Spatial(false), "dB", "overall level: energy sum of the harmonics re 20 uPa, " + who, true);
+      src.dba = Create(group, "dba_" + t, Spatial(false), "dB(A)", "A-weighted level (IEC 61672-1 at each harmonic's frequency), " + who, true);
+      for (Handle* h : {&src.spl, &src.p_cos, &src.p_sin, &src.frequency}) {
+        AttachSpatial(*h, true, t);
+        DataAttributes(*h, list);
+      }
+      for (Handle* h : {&src.oaspl, &src.dba}) {
+        AttachSpatial(*h, false, t);
+        DataAttributes(*h, list);
+      }
+      if (kind == ObserverSetKind::kList) {
+        for (int i = 0; i < 3; ++i) {
+          src.hub[i] = Create(group, std::string("retarded_hub_") + "xyz"[i] + "_" + t, Spatial(false), "m",
+                              std::string("hub ") + "XYZ"[i] + " at the emission time (first member rotor)", true);
+          AttachSpatial(src.hub[i], false, t);
+        }
+        src.mach = Create(group, "hub_mach_" + t, Spatial(false), "1", "hub Mach number M0 toward the observer", true);
+        AttachSpatial(src.mach, false, t);
+      }
+      sources.push_back(std::move(src));
+    }
+    StringAttribute(group, "sources", tags);
+    total_oaspl = Create(group, "oaspl", Spatial(false), "dB",
+                         "overall level of all rotors re 20 uPa (independent sources by energy)", true);
+    total_dba = Create(group, "dba", Spatial(false), "dB(A)",
+                       "A-weighted level of all rotors (independent sources by energy)", true);
+    for (Handle* h : {&total_oaspl, &total_dba}) {
+      AttachSpatial(*h, false, "total");
+      DataAttributes(*h, list);
+    }
+    created = true;
+  }
 };
 
-std::vector<int> OneTo(std::size_t n) {
-  std::vector<int> v(n);
-  std::iota(v.begin(), v.end(), 1);
-  return v;
-}
-
-void WriteSpectra(const Hdf5File& h5, hid_t file, hid_t observer_scale, std::size_t J,
-                  const RotorSpectra& s) {
-  const std::size_t K = static_cast<std::size_t>(s.num_harmonics);
-  if (s.frequency_hz.size() != J * K || s.p_cos_pa.size() != J * K || s.p_sin_pa.size() != J * K ||
-      s.retarded_hub.size() != J * 3 || s.hub_mach.size() != J) {
-    throw std::runtime_error("cannot write " + h5.target() + ": rotor " + s.label +
-                             ": spectra do not match the observers");
-  }
-  const std::string group_name = "rotor_" + s.label;
-  const Handle group(
-      h5.Check(H5Gcreate2(file, group_name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-               group_name),
-      H5Gclose);
-  h5.StringAttribute(group, "label", s.label);
-  std::vector<int> members;
-  for (int m : s.members) members.push_back(m + 1);  // 1-based, as in the input
-  h5.IntAttribute(group, "members", members);
-  h5.DoubleAttribute(group, "blade_passage_frequency_hz", s.blade_passage_hz);
-
-  const Handle harmonic = h5.Dataset(group, "harmonic", K, 0, OneTo(K), "1",
-                                     "harmonic number k of the blade-passage frequency");
-  h5.Check(H5DSset_scale(harmonic, "harmonic"), "harmonic scale");
-
-  std::vector<double> spl(J * K), amplitude(J * K);
-  for (std::size_t j = 0; j < J; ++j) {
-    for (std::size_t k = 1; k <= K; ++k) {
-      spl[j * K + k - 1] = s.SplDb(static_cast<int>(j), static_cast<int>(k));
-      amplitude[j * K + k - 1] = s.Amplitude(static_cast<int>(j), static_cast<int>(k));
-    }
-  }
-  struct Table {
-    const char* name;
-    const std::vector<double>& data;
-    const char* units;
-    const char* long_name;
-  };
-  const Table tables[] = {
-      {"frequency", s.frequency_hz, "Hz", "frequency heard by the observer (Doppler-shifted)"},
-      {"p_cos", s.p_cos_pa, "Pa", "cosine coefficient C_k of the acoustic pressure"},
-      {"p_sin", s.p_sin_pa, "Pa", "sine coefficient S_k of the acoustic pressure"},
-      {"spl", spl, "dB re 20 uPa", "sound pressure level of harmonic k (rms)"},
-      {"amplitude", amplitude, "Pa", "peak amplitude of harmonic k, hypot(C_k, S_k)"},
-  };
-  for (const Table& t : tables) {
-    const Handle set = h5.Dataset(group, t.name, J, K, t.data, t.units, t.long_name);
-    h5.Attach(set, observer_scale, 0, t.name);
-    h5.Attach(set, harmonic, 1, t.name);
-  }
-
-  const char* hub_names[3] = {"retarded_hub_x", "retarded_hub_y", "retarded_hub_z"};
-  for (std::size_t i = 0; i < 3; ++i) {
-    std::vector<double> column(J);
-    for (std::size_t j = 0; j < J; ++j) column[j] = s.retarded_hub[j * 3 + i];
-    const std::string long_name =
-        std::string("hub ") + "XYZ"[i] + " (fixed axes) at the emission time, first member rotor";
-    const Handle set = h5.Dataset(group, hub_names[i], J, 0, column, "m", long_name);
-    h5.Attach(set, observer_scale, 0, hub_names[i]);
-  }
-  const Handle mach = h5.Dataset(group, "hub_mach", J, 0, s.hub_mach, "1",
-                                 "hub Mach number M0 toward the observer");
-  h5.Attach(mach, observer_scale, 0, "hub_mach");
-}
-
-void WriteFile(const Hdf5File& h5, const std::string& temp, const RotorCase& rotor_case,
-               const Footprint& footprint) {
-  // The full case text can pass the 64 KiB limit of an attribute in the
-  // 1.6 file format; the 1.8 format (read by every current HDF5 and
-  // netCDF-4) moves large attributes to dense storage.
-  const Handle fapl(h5.Check(H5Pcreate(H5P_FILE_ACCESS), "file properties"), H5Pclose);
-  h5.Check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "file properties");
-  const Handle file(h5.Check(H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create"),
-                    H5Fclose);
-
-  h5.StringAttribute(file, "title", rotor_case.title);
-  h5.StringAttribute(file, "program", "heron");
-  h5.StringAttribute(file, "version", ProgramVersion());
-  h5.StringAttribute(file, "mode", ToString(footprint.mode));
-  h5.IntAttribute(file, "as_printed", {footprint.as_printed ? 1 : 0});
-  h5.StringAttribute(file, "case_file", rotor_case.source_name);
-  h5.StringAttribute(file, "case_format", rotor_case.source_format);
-  h5.StringAttribute(file, "case_text", rotor_case.source_text);
-  h5.StringAttribute(file, "units", "SI: m, s, Pa, Hz; levels dB re 20 uPa");
-  h5.StringAttribute(file, "convergence", footprint.convergence.criterion);
-
-  const std::size_t J = rotor_case.observers.size();
-  const Handle observer =
-      h5.Dataset(file, "observer", J, 0, OneTo(J), "1", "observer number, in input order");
-  h5.Check(H5DSset_scale(observer, "observer"), "observer scale");
-  const char* axis_names[3] = {"x", "y", "z"};
-  for (std::size_t i = 0; i < 3; ++i) {
-    std::vector<double> column(J);
-    for (std::size_t j = 0; j < J; ++j) column[j] = rotor_case.observers[j].position[i];
-    const std::string long_name = std::string("observer ") + "XYZ"[i] + " (fixed axes, Z up)";
-    const Handle set = h5.Dataset(file, axis_names[i], J, 0, column, "m", long_name);
-    h5.Attach(set, observer, 0, axis_names[i]);
-  }
-
-  for (const auto& s : footprint.rotors) WriteSpectra(h5, file, observer, J, s);
-  for (const auto& s : footprint.groups) WriteSpectra(h5, file, observer, J, s);
-  h5.Check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
-}
-
-}  // namespace
-
-void WriteHdf5(const RotorCase& rotor_case, const Footprint& footprint, const std::string& path) {
+Hdf5FootprintWriter::Hdf5FootprintWriter(const std::string& path, const RotorCase& rotor_case,
+                                         Mode mode, bool as_printed, const std::string& history) {
   // Errors are reported once, by exception, not printed by the library.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  // Written beside the target, then renamed: a reader never sees half a file
-  // and an existing target survives a failure.
-  const std::string temp = path + ".tmp." + std::to_string(::getpid());
-  const Hdf5File h5(path);
-  try {
-    WriteFile(h5, temp, rotor_case, footprint);
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-      throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  state_ = std::make_unique<State>(path);
+  State& s = *state_;
+  s.rotor_case = &rotor_case;
+  // The 1.8 format moves large attributes (the case text) to dense storage.
+  const Handle fapl(s.Check(H5Pcreate(H5P_FILE_ACCESS), "file properties"), H5Pclose);
+  s.Check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "file properties");
+  s.file = Handle(s.Check(H5Fcreate(s.output.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create"),
+                  H5Fclose);
+  s.StringAttribute(s.file, "Conventions", "CF-1.8");
+  s.StringAttribute(s.file, "title", rotor_case.title.empty() ? rotor_case.source_name : rotor_case.title);
+  s.StringAttribute(s.file, "source", std::string("heron ") + ProgramVersion());
+  s.StringAttribute(s.file, "history", history);
+  s.StringAttribute(s.file, "program", "heron");
+  s.StringAttribute(s.file, "version", ProgramVersion());
+  s.StringAttribute(s.file, "mode", ToString(mode));
+  s.IntAttribute(s.file, "as_printed", {as_printed ? 1 : 0});
+  s.StringAttribute(s.file, "case_file", rotor_case.source_name);
+  s.StringAttribute(s.file, "case_format", rotor_case.source_format);
+  s.StringAttribute(s.file, "case_text", rotor_case.source_text);
+  s.StringAttribute(s.file, "units", "SI: m, s, Pa, Hz; levels dB re 20 uPa");
+  s.StringAttribute(s.file, "combination",
+                    "rotors whose blade-passage frequencies agree (relative 1e-9) add coherently "
+                    "(C and S summed) in a group source rotors<a>_<b>; the totals oaspl and dba "
+                    "add the independent sources (groups and rotors in no group) by energy");
+}
+
+Hdf5FootprintWriter::~Hdf5FootprintWriter() = default;
+
+void Hdf5FootprintWriter::BeginSet(const ObserverSet& set) {
+  State& s = *state_;
+  s.sources.clear();
+  s.total_oaspl.Reset();
+  s.total_dba.Reset();
+  s.harmonic_scale.Reset();
+  s.x_scale.Reset();
+  s.y_scale.Reset();
+  s.observer_scale.Reset();
+  s.group.Reset();
+  s.created = false;
+  s.kind = set.kind;
+  s.nx = set.x.size();
+  s.ny = set.y.size();
+  s.n = set.size();
+  s.set_names.push_back(set.name);
+  s.group = Handle(s.Check(H5Gcreate2(s.file, set.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), set.name),
+                   H5Gclose);
+  s.StringAttribute(s.group, "kind", ToString(set.kind));
+  const RotorCase& rc = *s.rotor_case;
+  // For plots: the hub's ground point and the flight direction (rotor 1).
+  const Rotor& rotor = rc.rotors[0];
+  s.DoubleAttribute(s.group, "hub_ground_m", {rotor.hub_position[0], rotor.hub_position[1]});
+  const double vh = std::hypot(rotor.hub_velocity[0], rotor.hub_velocity[1]);
+  if (vh > 0) s.DoubleAttribute(s.group, "flight_direction", {rotor.hub_velocity[0] / vh, rotor.hub_velocity[1] / vh});
+
+  const std::optional<Georeference>& geo = rc.georeference;
+  const bool east_north = geo && geo->x_axis_bearing_deg == 90.0;
+  if (set.kind == ObserverSetKind::kGrid) {
+    s.x_scale = s.Create(s.group, "x", {s.nx}, "m", "X, fixed axes (Z up)", false);
+    s.Write(s.x_scale, {0}, {s.nx}, set.x, "x");
+    s.y_scale = s.Create(s.group, "y", {s.ny}, "m", "Y, fixed axes (90 degrees anticlockwise from X)", false);
+    s.Write(s.y_scale, {0}, {s.ny}, set.y, "y");
+    s.StringAttribute(s.x_scale, "axis", "X");
+    s.StringAttribute(s.y_scale, "axis", "Y");
+    if (east_north) {
+      s.StringAttribute(s.x_scale, "standard_name", "projection_x_coordinate");
+      s.StringAttribute(s.y_scale, "standard_name", "projection_y_coordinate");
     }
-  } catch (...) {
-    std::remove(temp.c_str());
-    throw;
+    s.Check(H5DSset_scale(s.x_scale, "x"), "x scale");
+    s.Check(H5DSset_scale(s.y_scale, "y"), "y scale");
+    s.DoubleAttribute(s.group, "height_m", {set.z});
+  } else {
+    std::vector<int> numbers(s.n);
+    std::iota(numbers.begin(), numbers.end(), 1);
+    s.observer_scale = s.Create(s.group, "observer", {s.n}, "1", "observer number within the set", false, true);
+    s.Write(s.observer_scale, {0}, {s.n}, numbers, "observer");
+    s.Check(H5DSset_scale(s.observer_scale, "observer"), "observer scale");
+    std::vector<double> column(s.n);
+    for (int i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < s.n; ++j) column[j] = set.Position(j)[i];
+      const std::string name(1, "xyz"[i]);
+      Handle h = s.Create(s.group, name, {s.n}, "m", std::string("observer ") + "XYZ"[i] + ", fixed axes (Z up)", false);
+      s.Write(h, {0}, {s.n}, column, name);
+      s.Attach(h, s.observer_scale, 0, name);
+    }
+    if (set.kind == ObserverSetKind::kSphere) {
+      s.DoubleAttribute(s.group, "centre_m", {set.centre[0], set.centre[1], set.centre[2]});
+      s.DoubleAttribute(s.group, "radius_m", {set.radius});
+      std::vector<double> az(s.n), el(s.n);
+      for (std::size_t j = 0; j < s.n; ++j) {
+        az[j] = set.azimuth[j % set.azimuth.size()] / kRadPerDeg;
+        el[j] = set.elevation[j / set.azimuth.size()] / kRadPerDeg;
+      }
+      Handle a = s.Create(s.group, "azimuth_deg", {s.n}, "degree", "azimuth from +X toward +Y", false);
+      s.Write(a, {0}, {s.n}, az, "azimuth_deg");
+      s.Attach(a, s.observer_scale, 0, "azimuth_deg");
+      Handle e = s.Create(s.group, "elevation_deg", {s.n}, "degree", "elevation above the horizontal", false);
+      s.Write(e, {0}, {s.n}, el, "elevation_deg");
+      s.Attach(e, s.observer_scale, 0, "elevation_deg");
+    }
   }
+  if (geo) {
+    const int zero = 0;
+    const hsize_t one = 1;
+    const Handle space(s.Check(H5Screate(H5S_SCALAR), "crs"), H5Sclose);
+    (void)one;
+    Handle crs(s.Check(H5Dcreate2(s.group, "crs", H5T_STD_I32LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "crs"),
+               H5Dclose);
+    s.Check(H5Dwrite(crs, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, &zero), "crs");
+    s.StringAttribute(crs, "epsg_code", "EPSG:" + std::to_string(geo->epsg));
+    const std::string wkt = CrsWkt(geo->epsg, rc.georeference_origin);
+    s.StringAttribute(crs, "crs_wkt", wkt);
+    s.StringAttribute(crs, "spatial_ref", wkt);
+    s.DoubleAttribute(crs, "false_easting_m", {geo->easting});
+    s.DoubleAttribute(crs, "false_northing_m", {geo->northing});
+    s.DoubleAttribute(crs, "x_axis_bearing_deg", {geo->x_axis_bearing_deg});
+    if (set.kind == ObserverSetKind::kGrid && !east_north) {
+      // Rotated grid: per-point map coordinates.
+      std::vector<double> e(s.nx * s.ny), nn(s.nx * s.ny);
+      for (std::size_t iy = 0; iy < s.ny; ++iy)
+        for (std::size_t ix = 0; ix < s.nx; ++ix) {
+          const MapPoint m = geo->ToMap(set.x[ix], set.y[iy]);
+          e[iy * s.nx + ix] = m.easting;
+          nn[iy * s.nx + ix] = m.northing;
+        }
+      Handle he = s.Create(s.group, "easting", {s.ny, s.nx}, "m", "map easting", false);
+      s.Write(he, {0, 0}, {s.ny, s.nx}, e, "easting");
+      Handle hn = s.Create(s.group, "northing", {s.ny, s.nx}, "m", "map northing", false);
+      s.Write(hn, {0, 0}, {s.ny, s.nx}, nn, "northing");
+      for (Handle* h : {&he, &hn}) {
+        s.Attach(*h, s.y_scale, 0, "map coordinates");
+        s.Attach(*h, s.x_scale, 1, "map coordinates");
+      }
+    }
+  }
+}
+
+void Hdf5FootprintWriter::WriteBlock(std::size_t first, const Footprint& block) {
+  State& s = *state_;
+  if (!s.created) s.CreateVariables(block);
+  const std::size_t count = block.rotors.empty() ? 0 : block.rotors[0].hub_mach.size();
+  for (const auto* list : {&block.rotors, &block.groups}) {
+    for (const RotorSpectra& r : *list) {
+      const std::size_t K = static_cast<std::size_t>(r.num_harmonics);
+      if (r.frequency_hz.size() != count * K || r.p_cos_pa.size() != count * K ||
+          r.p_sin_pa.size() != count * K || r.retarded_hub.size() != count * 3 || r.hub_mach.size() != count) {
+        throw std::runtime_error("cannot write " + s.target + ": rotor " + r.label +
+                                 ": spectra do not match the observers");
+      }
+    }
+  }
+  if (count == 0) return;
+  std::vector<hsize_t> start2, count2, start3, count3;
+  if (s.kind == ObserverSetKind::kGrid) {
+    if (first % s.nx != 0 || count % s.nx != 0)
+      throw std::logic_error("Hdf5FootprintWriter: grid blocks must hold whole rows");
+    start2 = {first / s.nx, 0};
+    count2 = {count / s.nx, s.nx};
+  } else {
+    start2 = {first};
+    count2 = {count};
+  }
+  start3 = start2;
+  count3 = count2;
+  start3.insert(start3.begin(), 0);
+  count3.insert(count3.begin(), static_cast<hsize_t>(s.kmax));
+
+  const std::size_t K = static_cast<std::size_t>(s.kmax);
+  std::vector<double> spl(K * count), pc(K * count), ps(K * count), fr(K * count), oa(count), da(count);
+  std::vector<double> total_oa(count, 0.0), total_da(count, 0.0);  // energies
+  std::vector<double> levels, freqs;
+  std::size_t index = 0;
+  auto write_source = [&](const RotorSpectra& r) {
+    State::Source& src = s.sources[index++];
+    const std::size_t Ks = static_cast<std::size_t>(r.num_harmonics);
+    std::fill(spl.begin(), spl.end(), kFill);
+    std::fill(pc.begin(), pc.end(), kFill);
+    std::fill(ps.begin(), ps.end(), kFill);
+    std::fill(fr.begin(), fr.end(), kFill);
+    for (std::size_t j = 0; j < count; ++j) {
+      levels.clear();
+      freqs.clear();
+      for (std::size_t k = 0; k < Ks; ++k) {
+        const std::size_t i = j * Ks + k;
+        const double level = r.SplDb(static_cast<int>(j), static_cast<int>(k + 1));
+        pc[k * count + j] = r.p_cos_pa[i];
+        ps[k * count + j] = r.p_sin_pa[i];
+        fr[k * count + j] = r.frequency_hz[i];
+        // A harmonic of exactly zero amplitude has no level (-inf): fill.
+        if (std::isfinite(level)) {
+          spl[k * count + j] = level;
+          levels.push_back(level);
+          freqs.push_back(r.frequency_hz[i]);
+        }
+      }
+      const double o = OverallLevelDb(levels), a = AWeightedLevelDb(levels, freqs);
+      oa[j] = std::isfinite(o) ? o : kFill;
+      da[j] = std::isfinite(a) ? a : kFill;
+      if (src.independent && std::isfinite(o)) {
+        total_oa[j] += std::pow(10.0, o / 10.0);
+        total_da[j] += std::pow(10.0, a / 10.0);
+      }
+    }
+    s.Write(src.spl, start3, count3, spl, "spl_" + src.tag);
+    s.Write(src.p_cos, start3, count3, pc, "p_cos_" + src.tag);
+    s.Write(src.p_sin, start3, count3, ps, "p_sin_" + src.tag);
+    s.Write(src.frequency, start3, count3, fr, "frequency_" + src.tag);
+    s.Write(src.oaspl, start2, count2, oa, "oaspl_" + src.tag);
+    s.Write(src.dba, start2, count2, da, "dba_" + src.tag);
+    if (s.kind == ObserverSetKind::kList) {
+      std::vector<double> column(count);
+      for (int i = 0; i < 3; ++i) {
+        for (std::size_t j = 0; j < count; ++j) column[j] = r.retarded_hub[j * 3 + i];
+        s.Write(src.hub[i], start2, count2, column, "retarded_hub");
+      }
+      s.Write(src.mach, start2, count2, r.hub_mach, "hub_mach");
+    }
+  };
+  for (const auto& r : block.rotors) write_source(r);
+  for (const auto& g : block.groups) write_source(g);
+  for (std::size_t j = 0; j < count; ++j) {
+    total_oa[j] = total_oa[j] > 0 ? 10.0 * std::log10(total_oa[j]) : kFill;
+    total_da[j] = total_da[j] > 0 ? 10.0 * std::log10(total_da[j]) : kFill;
+  }
+  s.Write(s.total_oaspl, start2, count2, total_oa, "oaspl");
+  s.Write(s.total_dba, start2, count2, total_da, "dba");
+}
+
+void Hdf5FootprintWriter::Finish(const ConvergenceSummary& convergence) {
+  State& s = *state_;
+  std::string names;
+  for (const std::string& n : s.set_names) names += (names.empty() ? "" : ",") + n;
+  s.StringAttribute(s.file, "observer_sets", names);
+  s.StringAttribute(s.file, "convergence", convergence.criterion);
+  s.sources.clear();
+  s.total_oaspl.Reset();
+  s.total_dba.Reset();
+  s.harmonic_scale.Reset();
+  s.x_scale.Reset();
+  s.y_scale.Reset();
+  s.observer_scale.Reset();
+  s.group.Reset();
+  s.Check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), "flush");
+  s.file.Reset();
+  s.output.Commit();
+}
+
+ObserverSet PointsSet(const RotorCase& rotor_case) {
+  ObserverSet set;
+  set.name = "points";
+  set.kind = ObserverSetKind::kList;
+  set.origin = rotor_case.source_name;
+  for (const Observer& o : rotor_case.observers) set.points.push_back(o.position);
+  return set;
+}
+
+void WriteHdf5(const RotorCase& rotor_case, const Footprint& footprint, const std::string& path) {
+  Hdf5FootprintWriter writer(path, rotor_case, footprint.mode, footprint.as_printed,
+                             "heron " + std::string(ProgramVersion()));
+  writer.BeginSet(PointsSet(rotor_case));
+  writer.WriteBlock(0, footprint);
+  writer.Finish(footprint.convergence);
 }
 
 }  // namespace heron

@@ -12,9 +12,19 @@
 #include <iostream>
 #include <string>
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <ctime>
+#include <memory>
+#include <vector>
+
 #include "heron/config_reader.hpp"
+#include "heron/export.hpp"
+#include "heron/export_cli.hpp"
 #include "heron/error.hpp"
 #include "heron/footprint.hpp"
+#include "heron/output_file.hpp"
 #include "heron/rotor_case.hpp"
 #include "heron/writers.hpp"
 
@@ -26,6 +36,7 @@ struct RunArguments {
   std::string csv_path;
   std::string mode = "exact";
   bool report = false;
+  bool quiet = false;
   heron::RunOptions options;
 };
 
@@ -52,6 +63,7 @@ void AddRunOptions(CLI::App& run, RunArguments& args) {
       ->type_name("N");
   run.add_flag("--report", args.report,
                "print the report (in the style of the 1969 print) on stdout");
+  run.add_flag("-q,--quiet", args.quiet, "no progress bar");
 }
 
 // Rules that involve more than one option; thrown as CLI11 errors so they
@@ -64,7 +76,54 @@ void CheckRunArguments(RunArguments& args) {
   }
 }
 
-int Run(RunArguments& args) {
+// Progress on stderr for long runs: observers done, rate, time left. Silent
+// when stderr is not a terminal, with --quiet, and for the first two seconds.
+class Progress {
+ public:
+  Progress(std::size_t total, bool enabled)
+      : total_(total), enabled_(enabled && ::isatty(STDERR_FILENO)), start_(Clock::now()) {}
+  void Update(std::size_t done) {
+    if (!enabled_) return;
+    const double elapsed = Seconds();
+    if (elapsed < 2.0 || elapsed - last_ < 0.2) return;
+    last_ = elapsed;
+    shown_ = true;
+    const double rate = done / elapsed;
+    const double left = rate > 0 ? (total_ - done) / rate : 0.0;
+    const int width = 30;
+    const int filled = static_cast<int>(width * static_cast<double>(done) / total_);
+    std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu observers, %.0f/s, %.0f s left ", filled,
+                 "##############################", width - filled, "", done, total_, rate, left);
+    std::fflush(stderr);
+  }
+  void Done() {
+    if (shown_) std::fputs("\r\033[K", stderr);
+  }
+  double Seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::size_t total_;
+  bool enabled_;
+  Clock::time_point start_;
+  double last_ = 0.0;
+  bool shown_ = false;
+};
+
+// Observers per block: a grid block holds whole rows. Each block's results
+// go to disk before the next is computed, so memory stays bounded.
+constexpr std::size_t kBlockObservers = 1 << 15;
+
+std::string HistoryLine(int argc, char** argv) {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  std::string line = std::string(stamp) + " heron";
+  for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+  return line;
+}
+
+int Run(RunArguments& args, const std::string& history) {
   const auto start = std::chrono::steady_clock::now();
   const bool default_output = args.hdf5_path.empty() && args.csv_path.empty() && !args.report;
   if (default_output) {
@@ -72,30 +131,96 @@ int Run(RunArguments& args) {
   }
 
   const heron::RotorCase rotor_case = heron::ReadCase(args.case_path);
-  if (args.options.mode == heron::Mode::kHeron1) heron::ValidateForHeron1(rotor_case);
-  const heron::Footprint footprint = heron::EvaluateFootprint(rotor_case, args.options);
+  const heron::RunOptions& options = args.options;
+  const heron::ThreadScope threads(options.threads);
+  const auto phase_one = heron::ComputePhaseOne(rotor_case, options);
 
-  if (!args.hdf5_path.empty()) heron::WriteHdf5(rotor_case, footprint, args.hdf5_path);
-  if (!args.csv_path.empty()) heron::WriteCsv(rotor_case, footprint, args.csv_path);
-  if (args.report) heron::WriteReport(rotor_case, footprint, std::cout);
+  std::vector<heron::ObserverSet> sets;
+  if (!rotor_case.observers.empty()) sets.push_back(heron::PointsSet(rotor_case));
+  for (const heron::ObserverSet& set : rotor_case.observer_sets) sets.push_back(set);
+  std::size_t total = 0;
+  for (const auto& set : sets) total += set.size();
+
+  std::unique_ptr<heron::Hdf5FootprintWriter> hdf5;
+  std::unique_ptr<heron::CsvFootprintWriter> csv;
+  if (!args.hdf5_path.empty()) {
+    hdf5 = std::make_unique<heron::Hdf5FootprintWriter>(args.hdf5_path, rotor_case, options.mode,
+                                                        options.as_printed, history);
+  }
+  if (!args.csv_path.empty()) csv = std::make_unique<heron::CsvFootprintWriter>(args.csv_path);
+
+  Progress progress(total, !args.quiet);
+  heron::ConvergenceSummary convergence;
+  heron::Footprint points;  // the plain list, kept for the report
+  std::size_t done = 0, groups = 0;
+  double evaluation_s = 0.0;
+  std::vector<heron::Vec3> positions;
+  for (const heron::ObserverSet& set : sets) {
+    if (hdf5) hdf5->BeginSet(set);
+    const std::size_t n = set.size();
+    const std::size_t step = set.kind == heron::ObserverSetKind::kGrid
+                                 ? std::max<std::size_t>(1, kBlockObservers / set.x.size()) * set.x.size()
+                                 : kBlockObservers;
+    for (std::size_t first = 0; first < n; first += step) {
+      const std::size_t count = std::min(step, n - first);
+      positions.resize(count);
+      for (std::size_t j = 0; j < count; ++j) positions[j] = set.Position(first + j);
+      const bool plain = set.name == "points" && &set == &sets.front() && !rotor_case.observers.empty();
+      const heron::Footprint block = heron::EvaluateObservers(
+          rotor_case, *phase_one, positions, [&](std::size_t j) -> std::pair<std::string, std::string> {
+            const std::size_t i = first + j;
+            if (plain) {
+              const std::string& origin = rotor_case.observers[i].origin;
+              return {"observer " + std::to_string(i + 1), origin.empty() ? rotor_case.source_name : origin};
+            }
+            const heron::Vec3 p = set.Position(i);
+            char text[160];
+            std::snprintf(text, sizeof text, "observer set %s point %zu at (%.6g, %.6g, %.6g) m",
+                          set.name.c_str(), i + 1, p[0], p[1], p[2]);
+            return {text, set.origin};
+          });
+      evaluation_s += block.wall_seconds;
+      heron::MergeConvergence(convergence, block.convergence, options.mode);
+      groups = block.groups.size();
+      if (hdf5) hdf5->WriteBlock(first, block);
+      if (csv) csv->WriteBlock(positions, done, block);
+      if (plain && args.report) points = block;
+      done += count;
+      progress.Update(done);
+    }
+  }
+  progress.Done();
+  if (hdf5) hdf5->Finish(convergence);
+  if (csv) csv->Finish();
+  if (args.report) {
+    if (rotor_case.observers.empty()) {
+      std::cout << "heron: the report lists the plain observer list; this case has only observer sets\n";
+    } else {
+      points.convergence = convergence;
+      heron::WriteReport(rotor_case, points, std::cout);
+    }
+  }
 
   if (default_output) {
     std::cerr << "heron: wrote " << args.hdf5_path << " (no -o, --csv or --report given)\n";
   }
-  if (footprint.as_printed) {
+  if (options.as_printed) {
     std::cerr << "heron: AS PRINTED: the two defects of the 1969 program are reproduced; "
                  "these are not the corrected HERON 1 results\n";
   }
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  int harmonics = 0;
+  if (options.mode == heron::Mode::kExact) harmonics = options.harmonics;
   std::fprintf(stderr,
-               "heron: %zu observers, %zu rotors, %zu groups, mode %s%s, %d threads, "
-               "evaluation %.3f s, total %.3f s\n",
-               rotor_case.observers.size(), rotor_case.rotors.size(), footprint.groups.size(),
-               heron::ToString(footprint.mode), footprint.as_printed ? " (AS PRINTED)" : "",
-               footprint.threads, footprint.wall_seconds, total_s);
-  if (!footprint.convergence.criterion.empty()) {
-    std::cerr << "heron: convergence: " << footprint.convergence.criterion << "\n";
+               "heron: %zu observers in %zu set(s), %zu rotors, %zu groups, mode %s%s, "
+               "%s harmonics, %d threads, evaluation %.3f s, total %.3f s, %.0f observers/s\n",
+               total, sets.size(), rotor_case.rotors.size(), groups, heron::ToString(options.mode),
+               options.as_printed ? " (AS PRINTED)" : "",
+               harmonics > 0 ? std::to_string(harmonics).c_str() : "KMAX", threads.threads(),
+               evaluation_s, total_s, evaluation_s > 0 ? total / evaluation_s : 0.0);
+  if (!convergence.criterion.empty()) {
+    std::cerr << "heron: convergence: " << convergence.criterion << "\n";
   }
   return 0;
 }
@@ -103,22 +228,33 @@ int Run(RunArguments& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // SIGINT/SIGTERM remove every temporary output file before exiting.
+  heron::InstallSignalCleanup();
   CLI::App app{"HERON: harmonic noise of helicopter rotors at fixed observers", "heron"};
   app.set_version_flag("--version", std::string("heron ") + heron::ProgramVersion());
   app.require_subcommand(1);
   CLI::App* run = app.add_subcommand("run", "evaluate a case at every observer");
   RunArguments args;
   AddRunOptions(*run, args);
+  CLI::App* export_command = app.add_subcommand("export", "");
+  heron::ExportOptions export_options;
+  heron::AddExportOptions(*export_command, export_options);
 
   try {
     app.parse(argc, argv);
-    CheckRunArguments(args);
+    if (*run) CheckRunArguments(args);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
 
   try {
-    return Run(args);
+    if (*export_command) {
+      const heron::ExportSummary summary = heron::RunExport(export_options);
+      for (const std::string& w : summary.warnings) std::cerr << "heron: warning: " << w << "\n";
+      std::cerr << "heron: export: " << summary.BriefReport() << "\n";
+      return 0;
+    }
+    return Run(args, HistoryLine(argc, argv));
   } catch (const heron::InputError& e) {
     std::cerr << "heron: error: " << e.what() << "\n";
     return 2;

@@ -53,8 +53,8 @@ void Validate(const RotorCase& rotor_case) {
   if (!(rotor_case.rho0 >= 0))
     errors.Add(file, "air density rho0", "rho0 >= 0 kg/m^3", Number(rotor_case.rho0));
   if (rotor_case.rotors.empty()) errors.Add(file, "rotors", "at least one rotor", "none");
-  if (rotor_case.observers.empty())
-    errors.Add(file, "observers", "at least one observer", "none");
+  if (rotor_case.observers.empty() && rotor_case.observer_sets.empty())
+    errors.Add(file, "observers", "at least one observer (a list or an observer set)", "none");
 
   for (const Rotor& rotor : rotor_case.rotors) {
     const std::string& where = rotor.origin;
@@ -127,6 +127,37 @@ void ValidateForHeron1(const RotorCase& rotor_case) {
                  "M = " + std::to_string(M) + " with B = " + std::to_string(B));
   }
   errors.ThrowIfAny();
+}
+
+const char* ToString(ObserverSetKind kind) {
+  switch (kind) {
+    case ObserverSetKind::kList: return "list";
+    case ObserverSetKind::kGrid: return "grid";
+    case ObserverSetKind::kSphere: return "sphere";
+  }
+  return "list";
+}
+
+std::size_t ObserverSet::size() const {
+  switch (kind) {
+    case ObserverSetKind::kList: return points.size();
+    case ObserverSetKind::kGrid: return x.size() * y.size();
+    case ObserverSetKind::kSphere: return azimuth.size() * elevation.size();
+  }
+  return 0;
+}
+
+Vec3 ObserverSet::Position(std::size_t i) const {
+  switch (kind) {
+    case ObserverSetKind::kList: return points[i];
+    case ObserverSetKind::kGrid: return {x[i % x.size()], y[i / x.size()], z};
+    case ObserverSetKind::kSphere: {
+      const double az = azimuth[i % azimuth.size()], el = elevation[i / azimuth.size()];
+      return {centre[0] + radius * std::cos(el) * std::cos(az),
+              centre[1] + radius * std::cos(el) * std::sin(az), centre[2] + radius * std::sin(el)};
+    }
+  }
+  return {};
 }
 
 }  // namespace heron

@@ -1,5 +1,8 @@
 #include "heron/source_table.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 
 #include "heron/units.hpp"
@@ -28,11 +31,14 @@ SourceTable BuildSourceTable(const Rotor& rotor, int samples_per_revolution, Geo
                        &t.ly, &t.lz, &t.ldx, &t.ldy, &t.ldz}) {
     column->resize(size);
   }
-  for (int n = 0; n < t.num_stations; ++n) {
-    for (int j = 0; j < t.num_samples; ++j) {
+  // Every entry is computed alone from read-only data, so the table is the
+  // same bit for bit on any number of threads; in parallel because Phase I is
+  // otherwise the serial part of a run (it would cap the 2-thread speed-up).
+  auto fill = [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const int n = static_cast<int>(i / t.num_samples), j = static_cast<int>(i % t.num_samples);
       const double tau = j * t.dtau;
       const SourceState s = EvaluateExactSource(rotor, models[n], rotor.psi0, tau, geometry);
-      const std::size_t i = static_cast<std::size_t>(n) * t.num_samples + j;
       t.yx[i] = s.y[0] - (rotor.hub_position[0] + rotor.hub_velocity[0] * tau);
       t.yy[i] = s.y[1] - (rotor.hub_position[1] + rotor.hub_velocity[1] * tau);
       t.yz[i] = s.y[2] - (rotor.hub_position[2] + rotor.hub_velocity[2] * tau);
@@ -41,7 +47,8 @@ SourceTable BuildSourceTable(const Rotor& rotor, int samples_per_revolution, Geo
       t.lx[i] = s.l[0]; t.ly[i] = s.l[1]; t.lz[i] = s.l[2];
       t.ldx[i] = s.ldot[0]; t.ldy[i] = s.ldot[1]; t.ldz[i] = s.ldot[2];
     }
-  }
+  };
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, size, 256), fill);
   return t;
 }
 

@@ -34,6 +34,8 @@ set(HERON_PHYSICS_TESTS
 )
 set(HERON_E2E_TESTS
   e2e/cli_test.cpp
+  e2e/gis_test.cpp
+  e2e/robustness_test.cpp
 )
 
 foreach(label unit physics e2e)
@@ -51,3 +53,13 @@ if(TARGET cli_test)
   target_compile_definitions(cli_test PRIVATE HERON_EXECUTABLE="$<TARGET_FILE:heron>")
   add_dependencies(cli_test heron)
 endif()
+
+# heron export through GDAL, and the file layout through xarray and ncdump;
+# both write their input with tests/e2e/make_footprint_fixture.py (h5py).
+if(TARGET gis_test)
+  target_link_libraries(gis_test PRIVATE GDAL::GDAL CLI11::CLI11)
+endif()
+add_test(NAME XarrayRoundTrip
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/e2e/xarray_roundtrip.py
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/xarray_roundtrip_work)
+set_tests_properties(XarrayRoundTrip PROPERTIES LABELS e2e)

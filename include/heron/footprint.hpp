@@ -1,7 +1,11 @@
 // Phase II driver: the sound of every rotor at every observer, in parallel.
 #pragma once
 
+#include <functional>
+#include <memory>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "heron/rotor_case.hpp"
@@ -54,7 +58,37 @@ struct Footprint {
   double wall_seconds = 0.0;
 };
 
-// Runs Phase I once and Phase II over all observers. Throws InputError when
+// Phase I of a case: every rotor's source tables or 1969 coefficients,
+// computed once and shared read-only by every Phase II worker and block.
+struct PhaseOne;
+std::shared_ptr<const PhaseOne> ComputePhaseOne(const RotorCase& rotor_case, const RunOptions& options);
+
+// Limits oneTBB to `threads` workers (0: all cores) while it lives.
+class ThreadScope {
+ public:
+  explicit ThreadScope(int threads);
+  int threads() const { return threads_; }
+
+ private:
+  std::shared_ptr<void> limit_;
+  int threads_ = 1;
+};
+
+// For messages about observer j of a block: its name ("observer 12",
+// "ground point 1234 at (...)") and where it was defined.
+using ObserverNamer = std::function<std::pair<std::string, std::string>(std::size_t)>;
+
+// Phase II over one block of observers (positions in m, fixed axes): the
+// Footprint's per-observer arrays index the block. Throws InputError when an
+// observer is outside the model, naming it with `name_of`.
+Footprint EvaluateObservers(const RotorCase& rotor_case, const PhaseOne& phase_one,
+                            std::span<const Vec3> positions, const ObserverNamer& name_of);
+
+// The convergence line of a run, and the merge of blocks' summaries.
+std::string DescribeConvergence(Mode mode, const ConvergenceSummary& summary);
+void MergeConvergence(ConvergenceSummary& total, const ConvergenceSummary& block, Mode mode);
+
+// Runs Phase I once and Phase II over all observers of rotor_case.observers. Throws InputError when
 // the case is outside the model (observer too near a source, source Mach
 // number toward an observer >= 0.95, emission time not found).
 Footprint EvaluateFootprint(const RotorCase& rotor_case, const RunOptions& options);

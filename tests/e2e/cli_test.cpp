@@ -122,9 +122,9 @@ TEST_F(Cli, Hdf5OutputHasTheCaseAndTheSpectra) {
   const hid_t file = H5Fopen((work() / "out.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(file, 0);
   hsize_t dims[2] = {0, 0};
-  ASSERT_GE(H5LTget_dataset_info(file, "/rotor_1/spl", dims, nullptr, nullptr), 0);
-  EXPECT_EQ(dims[0], 2u);
-  EXPECT_EQ(dims[1], 10u);
+  ASSERT_GE(H5LTget_dataset_info(file, "/points/spl_rotor1", dims, nullptr, nullptr), 0);
+  EXPECT_EQ(dims[0], 10u) << "harmonics";
+  EXPECT_EQ(dims[1], 2u) << "observers";
   char mode[16] = {};
   H5LTget_attribute_string(file, "/", "mode", mode);
   EXPECT_STREQ(mode, "exact");

@@ -289,8 +289,8 @@ TEST(ConfigReader, RejectsMissingRequiredKeys) {
   EXPECT_REJECTED(Replace(kSmall, "r_over_R = 0.25\n", ""),
                   "rotor[0].station[0].r_over_R: expected a number, found no such key");
   EXPECT_REJECTED(Replace(kSmall, "observers = [[-250.0, 250.0, 0.0]]\n", ""),
-                  "case.toml: observers: expected an array of [X0, Y0, Z0] positions, found no "
-                  "such key");
+                  "case.toml: observers: expected an array of [X0, Y0, Z0] positions or one or more "
+                  "[[observer_set]] tables, found neither");
 }
 
 TEST(ConfigReader, RejectsBadUnitsValue) {

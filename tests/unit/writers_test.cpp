@@ -209,6 +209,14 @@ bool AttachedTo(hid_t file, const char* dataset, const char* scale, unsigned dim
   return attached;
 }
 
+// Values of a (harmonic, observer) dataset in the observer-major order of RotorSpectra.
+std::vector<double> ObserverMajor(const std::vector<double>& by_harmonic, std::size_t J, std::size_t K) {
+  std::vector<double> out(J * K);
+  for (std::size_t k = 0; k < K; ++k)
+    for (std::size_t j = 0; j < J; ++j) out[j * K + k] = by_harmonic[k * J + j];
+  return out;
+}
+
 TEST_F(WritersTest, Hdf5HasTheDocumentedLayoutUnitsAndValues) {
   const Sample s = MakeSample();
   const fs::path out = dir_ / "out.h5";
@@ -217,56 +225,66 @@ TEST_F(WritersTest, Hdf5HasTheDocumentedLayoutUnitsAndValues) {
 
   const hid_t file = H5Fopen(out.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(file, 0);
+  EXPECT_EQ(StringAttribute(file, "/", "Conventions"), "CF-1.8");
   EXPECT_EQ(StringAttribute(file, "/", "title"), s.rotor_case.title);
   EXPECT_EQ(StringAttribute(file, "/", "program"), "heron");
   EXPECT_EQ(StringAttribute(file, "/", "version"), ProgramVersion());
+  EXPECT_EQ(StringAttribute(file, "/", "source"), std::string("heron ") + ProgramVersion());
   EXPECT_EQ(StringAttribute(file, "/", "mode"), "exact");
   EXPECT_EQ(StringAttribute(file, "/", "case_file"), "synthetic.deck");
   EXPECT_EQ(StringAttribute(file, "/", "case_format"), "heron1-deck");
   EXPECT_EQ(StringAttribute(file, "/", "case_text"), s.rotor_case.source_text);
   EXPECT_EQ(StringAttribute(file, "/", "units"), "SI: m, s, Pa, Hz; levels dB re 20 uPa");
   EXPECT_EQ(StringAttribute(file, "/", "convergence"), "synthetic: no convergence test");
+  EXPECT_EQ(StringAttribute(file, "/", "observer_sets"), "points");
   int as_printed = -1;
   H5LTget_attribute_int(file, "/", "as_printed", &as_printed);
   EXPECT_EQ(as_printed, 0);
 
-  EXPECT_EQ(ReadDoubles(file, "/observer"), (std::vector<double>{1, 2, 3}));
-  EXPECT_EQ(ReadDoubles(file, "/x"), (std::vector<double>{100, 101, 102}));
-  EXPECT_EQ(StringAttribute(file, "/x", "units"), "m");
-  EXPECT_TRUE(AttachedTo(file, "/z", "/observer", 0));
+  EXPECT_EQ(StringAttribute(file, "/points", "kind"), "list");
+  EXPECT_EQ(StringAttribute(file, "/points", "sources"), "rotor1,rotor2,rotors1_2");
+  EXPECT_EQ(ReadDoubles(file, "/points/observer"), (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(ReadDoubles(file, "/points/x"), (std::vector<double>{100, 101, 102}));
+  EXPECT_EQ(StringAttribute(file, "/points/x", "units"), "m");
+  EXPECT_TRUE(AttachedTo(file, "/points/z", "/points/observer", 0));
+  EXPECT_EQ(ReadDoubles(file, "/points/harmonic"), (std::vector<double>{1, 2, 3, 4}));
 
-  const char* groups[] = {"/rotor_1", "/rotor_2", "/rotor_1+2"};
+  const char* tags[] = {"rotor1", "rotor2", "rotors1_2"};
   const RotorSpectra* spectra[] = {&s.footprint.rotors[0], &s.footprint.rotors[1],
                                    &s.footprint.groups[0]};
+  const std::size_t J = 3, K = 4;
   for (int g = 0; g < 3; ++g) {
-    SCOPED_TRACE(groups[g]);
-    const std::string base = groups[g];
-    EXPECT_EQ(StringAttribute(file, groups[g], "label"), spectra[g]->label);
+    SCOPED_TRACE(tags[g]);
+    const std::string t = tags[g];
+    const std::string base = "/points/";
+    EXPECT_EQ(StringAttribute(file, "/points", (t + "_label").c_str()), spectra[g]->label);
     double bpf = 0;
-    H5LTget_attribute_double(file, groups[g], "blade_passage_frequency_hz", &bpf);
+    H5LTget_attribute_double(file, "/points", (t + "_blade_passage_frequency_hz").c_str(), &bpf);
     EXPECT_EQ(bpf, spectra[g]->blade_passage_hz);
-    EXPECT_EQ(ReadDoubles(file, (base + "/harmonic").c_str()), (std::vector<double>{1, 2, 3, 4}));
-    EXPECT_EQ(ReadDoubles(file, (base + "/p_cos").c_str()), spectra[g]->p_cos_pa);
-    EXPECT_EQ(ReadDoubles(file, (base + "/p_sin").c_str()), spectra[g]->p_sin_pa);
-    EXPECT_EQ(ReadDoubles(file, (base + "/frequency").c_str()), spectra[g]->frequency_hz);
-    EXPECT_EQ(ReadDoubles(file, (base + "/hub_mach").c_str()), spectra[g]->hub_mach);
-    EXPECT_DOUBLE_EQ(ReadDoubles(file, (base + "/spl").c_str())[5], spectra[g]->SplDb(1, 2));
-    EXPECT_EQ(ReadDoubles(file, (base + "/retarded_hub_x").c_str())[2], -2.0);
-    const std::pair<const char*, const char*> units[] = {
-        {"frequency", "Hz"}, {"p_cos", "Pa"},         {"p_sin", "Pa"},   {"spl", "dB re 20 uPa"},
-        {"amplitude", "Pa"}, {"retarded_hub_z", "m"}, {"hub_mach", "1"}, {"harmonic", "1"}};
+    EXPECT_EQ(ObserverMajor(ReadDoubles(file, (base + "p_cos_" + t).c_str()), J, K), spectra[g]->p_cos_pa);
+    EXPECT_EQ(ObserverMajor(ReadDoubles(file, (base + "p_sin_" + t).c_str()), J, K), spectra[g]->p_sin_pa);
+    EXPECT_EQ(ObserverMajor(ReadDoubles(file, (base + "frequency_" + t).c_str()), J, K),
+              spectra[g]->frequency_hz);
+    EXPECT_EQ(ReadDoubles(file, (base + "hub_mach_" + t).c_str()), spectra[g]->hub_mach);
+    // spl is (harmonic, observer): harmonic 2 of observer 2.
+    EXPECT_DOUBLE_EQ(ReadDoubles(file, (base + "spl_" + t).c_str())[1 * J + 1], spectra[g]->SplDb(1, 2));
+    EXPECT_EQ(ReadDoubles(file, (base + "retarded_hub_x_" + t).c_str())[2], -2.0);
+    const std::pair<std::string, const char*> units[] = {
+        {"frequency_" + t, "Hz"}, {"p_cos_" + t, "Pa"},     {"p_sin_" + t, "Pa"},
+        {"spl_" + t, "dB"},       {"oaspl_" + t, "dB"},     {"dba_" + t, "dB(A)"},
+        {"retarded_hub_z_" + t, "m"}, {"hub_mach_" + t, "1"}};
     for (const auto& [name, unit] : units) {
-      const std::string path = base + "/" + name;
+      const std::string path = base + name;
       EXPECT_EQ(StringAttribute(file, path.c_str(), "units"), unit) << path;
       EXPECT_EQ(StringAttribute(file, path.c_str(), "long_name").find("<missing"),
                 std::string::npos)
           << path;
     }
-    EXPECT_TRUE(AttachedTo(file, (base + "/spl").c_str(), "/observer", 0));
-    EXPECT_TRUE(AttachedTo(file, (base + "/spl").c_str(), (base + "/harmonic").c_str(), 1));
+    EXPECT_TRUE(AttachedTo(file, (base + "spl_" + t).c_str(), "/points/harmonic", 0));
+    EXPECT_TRUE(AttachedTo(file, (base + "spl_" + t).c_str(), "/points/observer", 1));
   }
   int members[2] = {0, 0};
-  H5LTget_attribute_int(file, "/rotor_1+2", "members", members);
+  H5LTget_attribute_int(file, "/points", "rotors1_2_members", members);
   EXPECT_EQ(members[0], 1);
   EXPECT_EQ(members[1], 2);
   H5Fclose(file);

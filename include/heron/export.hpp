@@ -1,0 +1,75 @@
+// heron export: a level of one grid set of a results file (docs/OUTPUT-FORMAT.md)
+// as a GeoTIFF raster and/or GeoJSON contour lines, through GDAL.
+//
+//   heron::ExportOptions options;
+//   options.input_h5 = "h34.h5";
+//   options.level = "dba";
+//   options.geotiff_path = "h34-dba.tif";
+//   const heron::ExportSummary summary = heron::RunExport(options);
+//
+// Raster layout. Pixel centres are the grid's (x, y) points, so pixel edges
+// lie half a spacing either side (x and y must be evenly spaced). Rows and
+// columns are ordered so that the raster is as north-up as the grid allows:
+// rows run from north to south (the grid's y is flipped when rows would
+// otherwise run northwards; with the usual bearing of 90 degrees, +X east,
+// that is "flip when y increases") and columns from west to east. With a
+// georeference the geotransform is in map metres: the fixed-axes origin sits
+// at (false_easting_m, false_northing_m) and a bearing other than 90 degrees
+// appears in the geotransform's rotation terms (see heron::Georeference). A
+// set without georeference is written in fixed-axes metres (X east, Y north
+// by convention) with no CRS, and the summary carries a warning.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace heron {
+
+struct ExportOptions {
+  std::string input_h5;  // results file of `heron run`
+  std::string set;       // observer-set group; empty: the first grid set of `observer_sets`
+  std::string level = "oaspl";  // "oaspl" (dB), "dba" (dB(A)) or "spl" (dB, one harmonic)
+  // Source tag (`rotor1`, `rotors1_2`, ...). Empty: `total` for oaspl/dba (the
+  // variables `oaspl`, `dba`), the first tag of the set's `sources` for spl.
+  std::string source;
+  int harmonic = 0;  // blade-passage harmonic number k (1-based); required for spl only
+  std::string geotiff_path;             // write a GeoTIFF here when not empty
+  std::string contours_path;            // write GeoJSON contour lines here when not empty
+  std::vector<double> contour_levels;   // dB (or dB(A)), finite, strictly increasing
+};
+
+struct ExportSummary {
+  std::string input_h5;
+  std::string variable;  // HDF5 path of the field, e.g. "/ground/spl_rotor1"
+  std::string units;     // "dB" or "dB(A)"
+  int harmonic = 0;      // 0 for oaspl/dba
+  std::size_t columns = 0, rows = 0;
+  int epsg = 0;          // 0 without georeference
+  std::string geotiff_path, contours_path;  // the files written (empty: not requested)
+  std::size_t contour_lines = 0;            // features in the GeoJSON file
+  std::vector<std::string> warnings;        // one line each, without a "warning:" prefix
+
+  // "/ground/oaspl (21 x 13, dB, EPSG:32631) -> out.tif, out.geojson (37 contour lines)"
+  std::string BriefReport() const;
+};
+
+// Reads the field and writes the requested outputs. Each output is written
+// to a temporary file in its target's directory and renamed onto the target
+// only once every requested output is complete, so a failure leaves no file
+// (and an existing target untouched).
+//
+// Throws heron::InputError for what the user asked for and the file does not
+// hold, naming the file and the variable or option: a missing set or
+// variable, a set that is not a grid, an unknown level or source, a missing
+// or out-of-range --harmonic, bad contour levels, no output requested.
+// Throws std::runtime_error for I/O and GDAL failures (an unreadable file, an
+// unwritable target), naming the file.
+ExportSummary RunExport(const ExportOptions& options);
+
+// "55,60,65" -> {55, 60, 65}. Spaces around the numbers are allowed; the
+// numbers must be finite and strictly increasing. Throws heron::InputError
+// naming `--levels`, the text and what is wrong with it.
+std::vector<double> ParseContourLevels(const std::string& text);
+
+}  // namespace heron

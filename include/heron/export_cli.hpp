@@ -1,0 +1,89 @@
+// The command line of `heron export`, header-only (CLI11), for src/main.cpp:
+//
+//   heron::ExportOptions export_options;
+//   CLI::App* export_command = app.add_subcommand("export", "...");
+//   heron::AddExportOptions(*export_command, export_options);
+//   ...  app.parse(argc, argv);            // CLI errors: app.exit(e) as usual
+//   if (*export_command) summary = heron::RunExport(export_options);
+//
+// heron export FILE.h5 (--geotiff OUT.tif | --contours OUT.geojson --levels 55,60,65)
+//              [--level oaspl|dba|spl] [--harmonic K] [--source TAG] [--set NAME]
+//
+// Rules that involve several options (an output is required, --levels goes
+// with --contours, --harmonic with --level spl) are checked in the
+// subcommand's parse_complete_callback and reported as CLI11 validation
+// errors, so they exit like every other command-line mistake. The callback
+// slot is taken: set a final_callback (callback()) if you need one.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "heron/error.hpp"
+#include "heron/export.hpp"
+
+namespace heron {
+
+inline void AddExportOptions(CLI::App& app, ExportOptions& options) {
+  app.description(
+      "write a level of a grid set of a results file as a GeoTIFF and/or GeoJSON contour lines");
+  app.add_option("FILE", options.input_h5, "HDF5 results of `heron run` (FILE.h5)")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->type_name("FILE.h5");
+  app.add_option("--geotiff", options.geotiff_path,
+                 "write the level as a one-band Float64 GeoTIFF (nodata = the _FillValue)")
+      ->type_name("OUT.tif");
+  app.add_option("--contours", options.contours_path,
+                 "write contour lines at --levels as GeoJSON (attribute level_db)")
+      ->type_name("OUT.geojson");
+  CLI::Option* levels = app.add_option_function<std::string>(
+      "--levels",
+      [&options](const std::string& text) {
+        try {
+          options.contour_levels = ParseContourLevels(text);
+        } catch (const InputError& e) {
+          throw CLI::ValidationError(e.what());
+        }
+      },
+      "contour levels in dB (dB(A) for dba), comma-separated, increasing");
+  levels->type_name("L1,L2,...");
+  app.add_option("--level", options.level,
+                 "oaspl (dB, default), dba (dB(A)) or spl (dB, one harmonic: needs --harmonic)")
+      ->check(CLI::IsMember({"oaspl", "dba", "spl"}))
+      ->capture_default_str()
+      ->type_name("LEVEL");
+  app.add_option("--harmonic", options.harmonic,
+                 "with --level spl: the blade-passage harmonic number k (1, 2, ...)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("K");
+  app.add_option("--source", options.source,
+                 "source tag (rotor1, rotors1_2, ...); default: total for oaspl/dba, the first "
+                 "source for spl")
+      ->type_name("TAG");
+  app.add_option("--set", options.set, "observer set (group) to export; default: the first grid set")
+      ->type_name("NAME");
+
+  app.parse_complete_callback([&app, &options] {
+    if (options.geotiff_path.empty() && options.contours_path.empty()) {
+      throw CLI::RequiredError("--geotiff OUT.tif or --contours OUT.geojson");
+    }
+    const bool has_levels = app.count("--levels") > 0;
+    if (!options.contours_path.empty() && !has_levels) {
+      throw CLI::ValidationError("--contours", "needs --levels L1,L2,... (e.g. --levels 55,60,65)");
+    }
+    if (options.contours_path.empty() && has_levels) {
+      throw CLI::ValidationError("--levels", "only applies with --contours OUT.geojson");
+    }
+    if (options.level == "spl" && app.count("--harmonic") == 0) {
+      throw CLI::ValidationError("--level spl", "needs --harmonic K (the harmonic number)");
+    }
+    if (options.level != "spl" && app.count("--harmonic") > 0) {
+      throw CLI::ValidationError("--harmonic", "only applies with --level spl (" +
+                                                   options.level + " sums every harmonic)");
+    }
+  });
+}
+
+}  // namespace heron

@@ -1,0 +1,58 @@
+// Output safety: every result file is written to a temporary file beside its
+// target and renamed onto the target only when complete, so a reader never
+// sees half a file and an existing target is replaced only by a whole one.
+//
+//   heron::InstallSignalCleanup();             // once, at the top of main()
+//   heron::AtomicOutputFile out(path);         // creates <path>.tmp.<pid>.<n>
+//   ... write everything to out.temp_path() and close it ...
+//   out.Commit();                              // fsync + rename onto path
+//   // leaving scope without Commit() (an exception) removes the temp file
+//
+// Live temporary files are kept in a fixed, process-wide table that an
+// async-signal-safe handler can walk: after InstallSignalCleanup(), SIGINT,
+// SIGTERM or SIGHUP unlinks every live temporary file, prints one line on
+// stderr and ends the process with _exit(128 + signal).
+#pragma once
+
+#include <string>
+
+namespace heron {
+
+class AtomicOutputFile {
+ public:
+  // Creates the empty temporary file `<target>.tmp.<pid>.<n>` in the
+  // target's directory (exclusively, mode 0666 & ~umask) and registers it
+  // for signal cleanup. Throws std::runtime_error
+  // "cannot write <target>: cannot create <temp>: <strerror>" when the
+  // directory is missing, is not a directory or is not writable; nothing is
+  // left behind then.
+  explicit AtomicOutputFile(std::string target);
+  AtomicOutputFile(const AtomicOutputFile&) = delete;
+  AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
+  // Removes the temporary file unless Commit() succeeded.
+  ~AtomicOutputFile();
+
+  const std::string& target() const { return target_; }
+  const std::string& temp_path() const { return temp_; }
+  bool committed() const { return committed_; }
+
+  // Flushes the temporary file to disk (fsync) and renames it onto the
+  // target, replacing any existing file. Call it once, after the writer
+  // has closed the file. Throws std::runtime_error naming the target and
+  // the strerror text on failure; the temporary file is removed then (by
+  // the destructor) and an existing target is left as it was.
+  void Commit();
+
+ private:
+  std::string target_;
+  std::string temp_;
+  int slot_ = -1;  // index in the signal-cleanup table
+  bool committed_ = false;
+};
+
+// Installs the SIGINT/SIGTERM/SIGHUP handler that removes every live
+// temporary file of AtomicOutputFile and exits with status 128 + signal.
+// Call once in main(), before any output file is opened. Idempotent.
+void InstallSignalCleanup();
+
+}  // namespace heron
