@@ -1,5 +1,7 @@
 #include "heron/error.hpp"
 
+#include <algorithm>
+
 namespace heron {
 
 std::string FormatInputError(const std::string& where, const std::string& subject,
@@ -17,7 +19,10 @@ void ThrowInputError(const std::string& where, const std::string& subject,
 
 void ErrorList::Add(const std::string& where, const std::string& subject,
                     const std::string& expected, const std::string& found) {
-  messages_.push_back(FormatInputError(where, subject, expected, found));
+  std::string message = FormatInputError(where, subject, expected, found);
+  // One defect seen from two places (both axes of a grid) is reported once.
+  if (std::find(messages_.begin(), messages_.end(), message) == messages_.end())
+    messages_.push_back(std::move(message));
 }
 
 void ErrorList::ThrowIfAny() const {

@@ -196,7 +196,11 @@ struct Hdf5FootprintWriter::State {
 
   void DataAttributes(hid_t set, bool list_coordinates) const {
     if (rotor_case->georeference) StringAttribute(set, "grid_mapping", "crs");
-    if (list_coordinates) StringAttribute(set, "coordinates", "x y z");
+    if (list_coordinates) {
+      StringAttribute(set, "coordinates", "x y z");
+    } else if (rotor_case->georeference) {
+      StringAttribute(set, "coordinates", "easting northing");
+    }
   }
 
   void CreateVariables(const Footprint& block) {
@@ -329,7 +333,6 @@ void Hdf5FootprintWriter::BeginSet(const ObserverSet& set) {
   if (vh > 0) s.DoubleAttribute(s.group, "flight_direction", {rotor.hub_velocity[0] / vh, rotor.hub_velocity[1] / vh});
 
   const std::optional<Georeference>& geo = rc.georeference;
-  const bool east_north = geo && geo->x_axis_bearing_deg == 90.0;
   if (set.kind == ObserverSetKind::kGrid) {
     s.x_scale = s.Create(s.group, "x", {s.nx}, "m", "X, fixed axes (Z up)", false);
     s.Write(s.x_scale, {0}, {s.nx}, set.x, "x");
@@ -337,10 +340,6 @@ void Hdf5FootprintWriter::BeginSet(const ObserverSet& set) {
     s.Write(s.y_scale, {0}, {s.ny}, set.y, "y");
     s.StringAttribute(s.x_scale, "axis", "X");
     s.StringAttribute(s.y_scale, "axis", "Y");
-    if (east_north) {
-      s.StringAttribute(s.x_scale, "standard_name", "projection_x_coordinate");
-      s.StringAttribute(s.y_scale, "standard_name", "projection_y_coordinate");
-    }
     s.Check(H5DSset_scale(s.x_scale, "x"), "x scale");
     s.Check(H5DSset_scale(s.y_scale, "y"), "y scale");
     s.DoubleAttribute(s.group, "height_m", {set.z});
@@ -389,8 +388,9 @@ void Hdf5FootprintWriter::BeginSet(const ObserverSet& set) {
     s.DoubleAttribute(crs, "false_easting_m", {geo->easting});
     s.DoubleAttribute(crs, "false_northing_m", {geo->northing});
     s.DoubleAttribute(crs, "x_axis_bearing_deg", {geo->x_axis_bearing_deg});
-    if (set.kind == ObserverSetKind::kGrid && !east_north) {
-      // Rotated grid: per-point map coordinates.
+    if (set.kind == ObserverSetKind::kGrid) {
+      // Map coordinates of every point: x, y are fixed-axes metres, which
+      // are map coordinates only up to the origin offset and the bearing.
       std::vector<double> e(s.nx * s.ny), nn(s.nx * s.ny);
       for (std::size_t iy = 0; iy < s.ny; ++iy)
         for (std::size_t ix = 0; ix < s.nx; ++ix) {
@@ -399,8 +399,10 @@ void Hdf5FootprintWriter::BeginSet(const ObserverSet& set) {
           nn[iy * s.nx + ix] = m.northing;
         }
       Handle he = s.Create(s.group, "easting", {s.ny, s.nx}, "m", "map easting", false);
+      s.StringAttribute(he, "standard_name", "projection_x_coordinate");
       s.Write(he, {0, 0}, {s.ny, s.nx}, e, "easting");
       Handle hn = s.Create(s.group, "northing", {s.ny, s.nx}, "m", "map northing", false);
+      s.StringAttribute(hn, "standard_name", "projection_y_coordinate");
       s.Write(hn, {0, 0}, {s.ny, s.nx}, nn, "northing");
       for (Handle* h : {&he, &hn}) {
         s.Attach(*h, s.y_scale, 0, "map coordinates");

@@ -19,6 +19,7 @@ set(HERON_UNIT_TESTS
   unit/config_reader_test.cpp
   unit/bad_inputs_test.cpp
   unit/writers_test.cpp
+  unit/spectrum_test.cpp
 )
 # Physics checks against analytic results and published data (explicit list:
 # the lead appends files here, e.g. physics/acoustics_test.cpp).
@@ -34,6 +35,7 @@ set(HERON_PHYSICS_TESTS
 )
 set(HERON_E2E_TESTS
   e2e/cli_test.cpp
+  e2e/footprint_test.cpp
   e2e/gis_test.cpp
   e2e/robustness_test.cpp
 )
@@ -49,10 +51,12 @@ foreach(label unit physics e2e)
 endforeach()
 
 # The e2e tests run the installed-to-be program itself.
-if(TARGET cli_test)
-  target_compile_definitions(cli_test PRIVATE HERON_EXECUTABLE="$<TARGET_FILE:heron>")
-  add_dependencies(cli_test heron)
-endif()
+foreach(target cli_test footprint_test robustness_test)
+  if(TARGET ${target})
+    target_compile_definitions(${target} PRIVATE HERON_EXECUTABLE="$<TARGET_FILE:heron>")
+    add_dependencies(${target} heron)
+  endif()
+endforeach()
 
 # heron export through GDAL, and the file layout through xarray and ncdump;
 # both write their input with tests/e2e/make_footprint_fixture.py (h5py).
