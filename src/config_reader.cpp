@@ -29,13 +29,7 @@ namespace heron {
 
 namespace {
 
-std::string Number(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
+std::string Number(double value) { return FormatNumber(value); }
 
 // "a string \"abc\"", "an integer 4", "a table", ... for "found".
 std::string Describe(const toml::node& node) {

@@ -1,6 +1,8 @@
 #include "heron/error.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 
 namespace heron {
 
@@ -10,6 +12,14 @@ std::string FormatInputError(const std::string& where, const std::string& subjec
   if (!subject.empty()) message += ": " + subject;
   message += ": expected " + expected + ", found " + found;
   return message;
+}
+
+std::string FormatNumber(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
 }
 
 void ThrowInputError(const std::string& where, const std::string& subject,

@@ -57,13 +57,6 @@ std::string JoinList(const std::vector<std::string>& items) {
   return text.empty() ? "none" : text;
 }
 
-std::string FormatNumber(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
-
 // ---------------------------------------------------------------------------
 // HDF5 reading
 

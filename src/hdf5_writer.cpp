@@ -104,6 +104,14 @@ struct Hdf5FootprintWriter::State {
 
   explicit State(const std::string& path) : target(path), output(path) {}
 
+  // Closes everything of the set being written (datasets before the group).
+  void CloseSet() {
+    sources.clear();
+    for (Handle* h : {&total_oaspl, &total_dba, &harmonic_scale, &x_scale, &y_scale, &observer_scale, &group})
+      h->Reset();
+    created = false;
+  }
+
   hid_t Check(hid_t result, const std::string& what) const {
     if (result < 0) throw std::runtime_error("cannot write " + target + ": " + what + ": " + HdfReason());
     return result;
@@ -308,15 +316,7 @@ Hdf5FootprintWriter::~Hdf5FootprintWriter() = default;
 
 void Hdf5FootprintWriter::BeginSet(const ObserverSet& set) {
   State& s = *state_;
-  s.sources.clear();
-  s.total_oaspl.Reset();
-  s.total_dba.Reset();
-  s.harmonic_scale.Reset();
-  s.x_scale.Reset();
-  s.y_scale.Reset();
-  s.observer_scale.Reset();
-  s.group.Reset();
-  s.created = false;
+  s.CloseSet();
   s.kind = set.kind;
   s.nx = set.x.size();
   s.ny = set.y.size();
@@ -509,14 +509,7 @@ void Hdf5FootprintWriter::Finish(const ConvergenceSummary& convergence) {
   for (const std::string& n : s.set_names) names += (names.empty() ? "" : ",") + n;
   s.StringAttribute(s.file, "observer_sets", names);
   s.StringAttribute(s.file, "convergence", convergence.criterion);
-  s.sources.clear();
-  s.total_oaspl.Reset();
-  s.total_dba.Reset();
-  s.harmonic_scale.Reset();
-  s.x_scale.Reset();
-  s.y_scale.Reset();
-  s.observer_scale.Reset();
-  s.group.Reset();
+  s.CloseSet();
   s.Check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), "flush");
   s.file.Reset();
   s.output.Commit();

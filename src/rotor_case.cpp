@@ -14,14 +14,7 @@ namespace heron {
 
 namespace {
 
-// Shortest text that reads back as the same double ("8.5344", "nan").
-std::string Number(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
+std::string Number(double value) { return FormatNumber(value); }
 
 void CheckFinite(ErrorList& errors, const std::string& where, const std::string& subject,
                  double value) {
