@@ -67,3 +67,9 @@ add_test(NAME XarrayRoundTrip
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/e2e/xarray_roundtrip.py
                  --work ${CMAKE_CURRENT_BINARY_DIR}/xarray_roundtrip_work)
 set_tests_properties(XarrayRoundTrip PROPERTIES LABELS e2e)
+
+# heron's own output through xarray and ncdump (the writer, not a fixture).
+add_test(NAME NetcdfOpensHeronOutput
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/e2e/netcdf_open_test.py
+                 $<TARGET_FILE:heron> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/netcdf_open_work)
+set_tests_properties(NetcdfOpensHeronOutput PROPERTIES LABELS e2e)

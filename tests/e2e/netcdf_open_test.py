@@ -1,0 +1,52 @@
+"""heron's own HDF5 output opens as netCDF-4: xarray sees the grid's
+dimensions, coordinates and units, and ncdump -h lists them.
+
+    netcdf_open_test.py HERON_EXECUTABLE SOURCE_DIR WORK_DIR
+"""
+import pathlib
+import subprocess
+import sys
+
+import xarray as xr
+
+heron, source, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
+work.mkdir(parents=True, exist_ok=True)
+text = (source / "configs" / "h34-footprint.toml").read_text()
+# The shipped footprint case with a small grid (7 x 5 points).
+text = text.replace("x = [-1000.0, 1000.0]", "x = [-300.0, 300.0]")
+text = text.replace("y = [-1000.0, 1000.0]", "y = [-200.0, 200.0]")
+text = text.replace("spacing = 10.0", "spacing = 100.0")
+(work / "small.toml").write_text(text)
+out = work / "small.h5"
+subprocess.run([heron, "run", str(work / "small.toml"), "-o", str(out), "-q"], check=True)
+
+failures = []
+def expect(ok, what):
+    if not ok:
+        failures.append(what)
+
+ds = xr.open_dataset(out, group="ground")
+expect(dict(ds.sizes) == {"harmonic": 10, "y": 5, "x": 7}, f"grid dims: {dict(ds.sizes)}")
+expect(list(ds.x.values) == [-300.0, -200.0, -100.0, 0.0, 100.0, 200.0, 300.0], f"x: {ds.x.values}")
+expect(ds.x.attrs.get("units") == "m" and ds.y.attrs.get("units") == "m", "x, y in m")
+expect(ds.spl_rotor1.dims == ("harmonic", "y", "x"), f"spl dims {ds.spl_rotor1.dims}")
+expect(ds.oaspl.dims == ("y", "x") and ds.oaspl.attrs.get("units") == "dB", "oaspl (y, x) in dB")
+expect(ds.dba.attrs.get("units") == "dB(A)", "dba in dB(A)")
+expect(ds.frequency_rotor1.attrs.get("units") == "Hz", "frequency in Hz")
+expect(bool((ds.oaspl > 0).all()), "finite positive levels everywhere")
+expect(ds.easting.dims == ("y", "x"), "easting auxiliary coordinate")
+expect(float(ds.easting.isel(y=0, x=0)) == 448000.0 - 300.0, f"easting {float(ds.easting.isel(y=0, x=0))}")
+root = xr.open_dataset(out)
+expect(root.attrs.get("Conventions") == "CF-1.8", "Conventions")
+points = xr.open_dataset(out, group="points")
+expect(points.sizes["observer"] == 2 and "x" in points.variables, "points set: 2 observers with x")
+dump = subprocess.run(["ncdump", "-h", str(out)], capture_output=True, text=True)
+expect(dump.returncode == 0, f"ncdump exit {dump.returncode}: {dump.stderr}")
+expect("x = 7 ;" in dump.stdout and "y = 5 ;" in dump.stdout and "harmonic = 10 ;" in dump.stdout,
+       "ncdump lists the grid dimensions")
+if failures:
+    print("FAILED: heron's HDF5 must open as netCDF-4 with CF coordinates and units:")
+    for f in failures:
+        print("  -", f)
+    sys.exit(1)
+print("netCDF open of heron output: all checks passed")
