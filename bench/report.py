@@ -183,7 +183,17 @@ linear in K (the cost per harmonic above); with the automatic sample count
 the number of samples follows the bandwidth K B + input harmonics in powers
 of two, hence the steps. heron1 mode is linear in B (M = 9 B chains).
 Wall-time thread ratios are only meaningful when the load average above is
-below 2 (the machine is shared).
+below 2 (the machine is shared); the CPU ms column of a threaded run is the
+main thread's only.
+
+heron1 mode's kernel (src/acoustics.cpp, Heron1PeriodicHistory): the
+M / B x B (sample, blade) retarded-time chains of an observer are iterated
+together, kLanes at a time (2 at the SSE2 baseline, 8 with AVX-512), grouped
+by their current harmonic count so that each follows the listing's
+iteration exactly (same kk sequence and stopping rule); the series are
+rotated into fixed axes once in Phase I (Heron1FixedAxes). Phase II tasks
+take 8 observers (grain; HERON_GRAIN overrides it for measuring), with
+per-thread scratch.
 
 ![scaling](bench/scaling.png)
 

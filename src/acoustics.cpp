@@ -367,104 +367,239 @@ int Heron1HarmonicCount(int M, int B) {
 
 namespace {
 
-// heron1 mode, periodic rotors (no pitch or roll rate): shaft -> fixed axes is
-// one constant rotation (eq. 4 at theta0, phi'0, then eq. 5), computed once
-// per call instead of at every evaluation.
-struct ShaftRotation {
-  double R[3][3];
-};
-ShaftRotation ConstantShaftRotation(const Rotor& rotor) {
-  const double theta = rotor.theta0;
-  const double phip = std::atan(std::cos(theta) * std::tan(rotor.phi0));  // phi' (Euler roll)
-  const double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(phip), sp = std::sin(phip);
-  const double chi = Heading(rotor), cc = std::cos(chi), sc = std::sin(chi);
-  // x = Ry(theta) Rx(phi') x' (eq. 4); X = x cos chi + y sin chi,
-  // Y = x sin chi - y cos chi, Z = -z (eq. 5).
-  const double A[3][3] = {{ct, sp * st, cp * st}, {0.0, cp, -sp}, {-st, sp * ct, cp * ct}};
-  ShaftRotation r;
-  for (int j = 0; j < 3; ++j) {
-    r.R[0][j] = cc * A[0][j] + sc * A[1][j];
-    r.R[1][j] = sc * A[0][j] - cc * A[1][j];
-    r.R[2][j] = -A[2][j];
-  }
-  return r;
-}
+// heron1 mode, periodic rotors: the 1969 iteration of every (sample, blade)
+// chain, vectorised across chains. Chain c = m B + b (sample m, blade b)
+// walks the stations in order, each station starting from the previous one's
+// retarded time, exactly as the listing; the chains are independent, so for
+// each station the chains still iterating are processed together, kLanes at
+// a time, grouped by their current harmonic count kk so that every chain
+// sums exactly its own kk harmonics (same kk sequence, same stopping rule as
+// the listing; only rounding differs). The series are in fixed axes
+// (Heron1FixedAxes, rotated in Phase I), and with the observer moving with
+// the hub
+//   x_o(t) - y(t - tau) = (X_0 - X_H0 - V T/2) + V tau - X(psi),
+//   psi = psi_b + Omega t - Omega tau,
+// so each iteration is one sincos, the recurrence in k and one square root.
+constexpr int kChainBlock = 64;  // chains per block (stack arrays); a multiple of 8
 
-inline void Rotate(const ShaftRotation& r, const double x[3], double out[3]) {
-  for (int i = 0; i < 3; ++i) out[i] = r.R[i][0] * x[0] + r.R[i][1] * x[1] + r.R[i][2] * x[2];
-}
-
-// Fixed-axes position of a station at source time tau from kk position
-// harmonics, value only (the right-hand side of the fixed-point iteration):
-// one sincos, the recurrence in k shared by x', y', z'.
-inline void Heron1PositionFast(const Rotor& rotor, const ShaftRotation& rot, const Heron1Station& st,
-                               double psi_b, double tau, int kk, double y[3]) {
-  const double psi = psi_b + rotor.omega * tau;
-  double s1, c1;
-  SinCosInline(psi, s1, c1);
-  double x[3] = {st.x[0].cos[0], st.x[1].cos[0], st.x[2].cos[0]};
-  double ck = 1.0, sk = 0.0;
-  for (int k = 1; k <= kk; ++k) {
-    const double cn = ck * c1 - sk * s1;
-    sk = sk * c1 + ck * s1;
-    ck = cn;
-    for (int i = 0; i < 3; ++i) x[i] += st.x[i].cos[k] * ck + st.x[i].sin[k] * sk;
-  }
-  double X[3];
-  Rotate(rot, x, X);
-  for (int i = 0; i < 3; ++i) y[i] = rotor.hub_position[i] + rotor.hub_velocity[i] * tau + X[i];
-}
-
-// The full source state from the truncated model (positions with kx
-// harmonics and two exact derivatives, forces with kf and one), as
-// EvaluateHeron1Source, sharing one sincos and one recurrence.
-inline SourceState Heron1SourceFast(const Rotor& rotor, const ShaftRotation& rot,
-                                    const Heron1Station& st, double psi_b, double tau, int kx, int kf) {
+void Heron1PeriodicHistory(const Rotor& rotor, const Heron1Coefficients& co, double c0,
+                           const Vec3& observer, const HubRetardation& hub, double* history,
+                           KernelDiagnostics& diagnostics) {
+  const Heron1FixedAxes& fx = co.fixed;
+  const double* V = rotor.hub_velocity.data();
+  const int B = rotor.num_blades, M = rotor.heron1.M, samples = M / B, chains = samples * B;
   const double omega = rotor.omega;
-  const double psi = psi_b + omega * tau;
-  double s1, c1;
-  SinCosInline(psi, s1, c1);
-  double x[3], dx[3] = {0, 0, 0}, ddx[3] = {0, 0, 0}, F[3], dF[3] = {0, 0, 0};
-  for (int i = 0; i < 3; ++i) { x[i] = st.x[i].cos[0]; F[i] = st.F[i].cos[0]; }
-  const int K = std::max(kx, kf);
-  double ck = 1.0, sk = 0.0;
-  for (int k = 1; k <= K; ++k) {
-    const double cn = ck * c1 - sk * s1;
-    sk = sk * c1 + ck * s1;
-    ck = cn;
-    const double kd = k, k2 = kd * kd;
-    if (k <= kx) {
-      for (int i = 0; i < 3; ++i) {
-        const double a = st.x[i].cos[k], b = st.x[i].sin[k], value = a * ck + b * sk;
-        x[i] += value;
-        dx[i] += kd * (b * ck - a * sk);
-        ddx[i] -= k2 * value;
+  const double T = 2.0 * kPi / (omega * B), dT = 2.0 * kPi / (omega * M);
+  const double inv_c = 1.0 / c0, inv_c2 = inv_c * inv_c, inv_4pi = 1.0 / (4.0 * kPi);
+  const double bx = observer[0] - rotor.hub_position[0] - V[0] * 0.5 * T;
+  const double by = observer[1] - rotor.hub_position[1] - V[1] * 0.5 * T;
+  const double bz = observer[2] - rotor.hub_position[2] - V[2] * 0.5 * T;
+  const double Vx = V[0], Vy = V[1], Vz = V[2];
+  const int KX = co.KX, KF = co.KF, KM = fx.K;
+  const int N = fx.num_stations;
+  // The harmonic counts the listing admits, by level (change above 1e-3,
+  // 1e-4, 5e-5, 1e-5 s, or below), never more than KX; chains are grouped by
+  // their count (levels giving the same count share a group).
+  int level_count[5], level_group[5], group_count[5], num_groups = 0;
+  {
+    const int wanted[5] = {1, 3, 10, 20, KX};
+    for (int lv = 0; lv < 5; ++lv) {
+      level_count[lv] = std::min(wanted[lv], KX);
+      if (num_groups == 0 || level_count[lv] != group_count[num_groups - 1]) {
+        group_count[num_groups++] = level_count[lv];
+      }
+      level_group[lv] = num_groups - 1;
+    }
+  }
+  const int kx_group = num_groups - 1;  // the group of KX harmonics
+  std::fill(history, history + samples, 0.0);
+
+  alignas(64) double psic[kChainBlock], tau[kChainBlock], tau_new[kChainBlock], p[kChainBlock];
+  alignas(64) double p_station[kChainBlock];
+  int group[kChainBlock], iter[kChainBlock], failed[kChainBlock];
+  constexpr int kUnroll = 4;  // vectors of chains interleaved in the iteration
+  constexpr int kBucket = kChainBlock + kUnroll * kLanes;
+  int bucket[2][5][kBucket], bucket_size[2][5];
+
+  // One fixed-point step for U vectors of chains (lanes listed in `ids`), all
+  // with kq harmonics: tau_new <- |x_o - y(t - tau)| / c.
+  auto step = [&]<int U>(const double* P, const int* ids, int kq) {
+    VecD t0[U], c1[U], s1[U], ck[U], sk[U], X[U], Y[U], Z[U];
+    for (int u = 0; u < U; ++u) {
+      alignas(64) double tl[kLanes], pl[kLanes];
+      for (int l = 0; l < kLanes; ++l) {
+        tl[l] = tau[ids[u * kLanes + l]];
+        pl[l] = psic[ids[u * kLanes + l]];
+      }
+      t0[u] = Load(tl);
+      const VecD pc = Load(pl);
+      SinCosVec(pc - omega * t0[u], s1[u], c1[u]);
+      ck[u] = c1[u];
+      sk[u] = s1[u];
+      X[u] = Splat(P[0]);
+      Y[u] = Splat(P[1]);
+      Z[u] = Splat(P[2]);
+    }
+    for (int k = 1; k <= kq; ++k) {
+      const double* Pk = P + 6 * k;
+      for (int u = 0; u < U; ++u) {
+        X[u] += Pk[0] * ck[u] + Pk[3] * sk[u];
+        Y[u] += Pk[1] * ck[u] + Pk[4] * sk[u];
+        Z[u] += Pk[2] * ck[u] + Pk[5] * sk[u];
+        const VecD cn = ck[u] * c1[u] - sk[u] * s1[u];
+        sk[u] = sk[u] * c1[u] + ck[u] * s1[u];
+        ck[u] = cn;
       }
     }
-    if (k <= kf) {
-      for (int i = 0; i < 3; ++i) {
-        const double a = st.F[i].cos[k], b = st.F[i].sin[k];
-        F[i] += a * ck + b * sk;
-        dF[i] += kd * (b * ck - a * sk);
+    for (int u = 0; u < U; ++u) {
+      const VecD dx = (bx + Vx * t0[u]) - X[u], dy = (by + Vy * t0[u]) - Y[u],
+                 dz = (bz + Vz * t0[u]) - Z[u];
+      const VecD t1 = Sqrt(dx * dx + dy * dy + dz * dz) * inv_c;
+      for (int l = 0; l < kLanes; ++l) tau_new[ids[u * kLanes + l]] = t1[l];
+    }
+  };
+
+  for (int first = 0; first < chains; first += kChainBlock) {
+    const int nc = std::min(kChainBlock, chains - first);
+    const int padded = (nc + kLanes - 1) / kLanes * kLanes;
+    for (int i = 0; i < padded; ++i) {
+      const int c = first + std::min(i, nc - 1);  // padding lanes repeat the last chain
+      const int m = c / B, b = c % B;
+      const double t = m * dT;
+      const double psi_b = rotor.psi0 + 2.0 * kPi * b / B;  // item 17
+      psic[i] = psi_b + omega * t;
+      tau[i] = hub.tau0;  // the hub's propagation time starts the first station
+      p[i] = 0.0;
+      failed[i] = -1;
+    }
+    for (int n = 0; n < N; ++n) {
+      const double* P = fx.position.data() + static_cast<std::size_t>(n) * (KM + 1) * 6;
+      const double* F = fx.force.data() + static_cast<std::size_t>(n) * (KM + 1) * 6;
+      // Report 3.2.2 and the listing (statements 210-260): tau <- |x_o - y(t - tau)| / c,
+      // with 1, 3, 10, 20 position harmonics admitted as the change falls
+      // below 1e-3, 1e-4, 5e-5, 1e-5 s, never more than KX, ending when the
+      // change is below 1e-5 s with all KX harmonics.
+      int cur = 0;
+      for (int g = 0; g < num_groups; ++g) bucket_size[cur][g] = 0;
+      for (int i = 0; i < nc; ++i) {
+        group[i] = level_group[0];
+        iter[i] = 1;
+        bucket[cur][group[i]][bucket_size[cur][group[i]]++] = i;
+      }
+      for (;;) {
+        int remaining = 0;
+        for (int g = 0; g < num_groups; ++g) {
+          int size = bucket_size[cur][g];
+          if (size == 0) continue;
+          remaining += size;
+          int* ids = bucket[cur][g];
+          // Whole vectors: the last chain repeated (it computes the same value again).
+          while (size % kLanes != 0) { ids[size] = ids[size - 1]; ++size; }
+          const int kq = group_count[g];
+          int q = 0;
+          for (; q + kUnroll * kLanes <= size; q += kUnroll * kLanes) step.template operator()<kUnroll>(P, ids + q, kq);
+          for (; q + 2 * kLanes <= size; q += 2 * kLanes) step.template operator()<2>(P, ids + q, kq);
+          for (; q < size; q += kLanes) step.template operator()<1>(P, ids + q, kq);
+        }
+        if (remaining == 0) break;
+        const int next = 1 - cur;
+        for (int g = 0; g < num_groups; ++g) bucket_size[next][g] = 0;
+        for (int g = 0; g < num_groups; ++g) {
+          const int* ids = bucket[cur][g];
+          for (int a = 0; a < bucket_size[cur][g]; ++a) {
+            const int i = ids[a];
+            const double er = std::abs(tau_new[i] - tau[i]);
+            tau[i] = tau_new[i];
+            // The level by the listing's thresholds (a NaN change counts as
+            // converged there too).
+            const int lv = !(er > 1e-3) + !(er > 1e-4) + !(er > 5e-5) + !(er > 1e-5);
+            const bool failing = iter[i] > 50;
+            const bool done = failing || (lv == 4 && g == kx_group);
+            failed[i] = failing ? n : failed[i];
+            group[i] = level_group[lv];
+            ++iter[i];
+            if (!done) bucket[next][group[i]][bucket_size[next][group[i]]++] = i;
+          }
+        }
+        cur = next;
+      }
+      for (int i = nc; i < padded; ++i) tau[i] = tau[nc - 1];
+      // The source at the emission time from the truncated model (positions
+      // with KX harmonics and two exact derivatives, forces with KF and one),
+      // then eq. (1) + (2).
+      VecD min_d = Splat(std::numeric_limits<double>::infinity()), min_r = min_d;
+      for (int q = 0; q < padded; q += kLanes) {
+        const VecD t1 = Load(tau + q);
+        VecD s1, c1;
+        SinCosVec(Load(psic + q) - omega * t1, s1, c1);
+        VecD X = Splat(P[0]), Y = Splat(P[1]), Z = Splat(P[2]);
+        VecD vX = Splat(0.0), vY = vX, vZ = vX, aX = vX, aY = vX, aZ = vX;
+        VecD lX = Splat(F[0]), lY = Splat(F[1]), lZ = Splat(F[2]);
+        VecD dX = vX, dY = vX, dZ = vX;
+        VecD ck = c1, sk = s1;
+        for (int k = 1; k <= KM; ++k) {
+          const double kw = k * omega, k2w2 = kw * kw;
+          if (k <= KX) {
+            const double* Pk = P + 6 * k;
+            const VecD ux = Pk[0] * ck + Pk[3] * sk, uy = Pk[1] * ck + Pk[4] * sk,
+                       uz = Pk[2] * ck + Pk[5] * sk;
+            X += ux; Y += uy; Z += uz;
+            aX -= k2w2 * ux; aY -= k2w2 * uy; aZ -= k2w2 * uz;
+            vX += kw * (Pk[3] * ck - Pk[0] * sk);
+            vY += kw * (Pk[4] * ck - Pk[1] * sk);
+            vZ += kw * (Pk[5] * ck - Pk[2] * sk);
+          }
+          if (k <= KF) {
+            const double* Fk = F + 6 * k;
+            lX += Fk[0] * ck + Fk[3] * sk;
+            lY += Fk[1] * ck + Fk[4] * sk;
+            lZ += Fk[2] * ck + Fk[5] * sk;
+            dX += kw * (Fk[3] * ck - Fk[0] * sk);
+            dY += kw * (Fk[4] * ck - Fk[1] * sk);
+            dZ += kw * (Fk[5] * ck - Fk[2] * sk);
+          }
+          const VecD cn = ck * c1 - sk * s1;
+          sk = sk * c1 + ck * s1;
+          ck = cn;
+        }
+        vX += Vx; vY += Vy; vZ += Vz;
+        const VecD rx = (bx + Vx * t1) - X, ry = (by + Vy * t1) - Y, rz = (bz + Vz * t1) - Z;
+        const VecD r = Sqrt(rx * rx + ry * ry + rz * rz);
+        // Compact F1A with unnormalised projections; r D = r - r.v / c, one
+        // division gives 1 / r and 1 / D.
+        const VecD rv = rx * vX + ry * vY + rz * vZ;
+        const VecD ra = rx * aX + ry * aY + rz * aZ;
+        const VecD rl = rx * lX + ry * lY + rz * lZ;
+        const VecD rd = rx * dX + ry * dY + rz * dZ;
+        const VecD M2 = (vX * vX + vY * vY + vZ * vZ) * inv_c2;
+        const VecD l_M = (lX * vX + lY * vY + lZ * vZ) * inv_c;
+        const VecD rD = r - rv * inv_c;
+        const VecD q_inv = 1.0 / (r * rD);
+        const VecD inv_r = rD * q_inv, inv_D = r * r * q_inv;
+        const VecD l_r = rl * inv_r, ldot_r = rd * inv_r, Mdot_r = ra * inv_r * inv_c;
+        const VecD far = (ldot_r + l_r * Mdot_r * inv_D) * inv_c * inv_r;
+        const VecD near = (l_r * (1.0 - M2) * inv_D - l_M) * inv_r * inv_r;
+        Store(p_station + q, (far + near) * inv_D * inv_D * inv_4pi);
+        min_d = Min(min_d, rD * inv_r);
+        min_r = Min(min_r, r);
+      }
+      for (int i = 0; i < nc; ++i) p[i] += p_station[i];
+      double station_d = min_d[0], station_r = min_r[0];
+      for (int l = 1; l < kLanes; ++l) {
+        station_d = std::min(station_d, min_d[l]);
+        station_r = std::min(station_r, min_r[l]);
+      }
+      diagnostics.Note(n, station_d, station_r);
+    }
+    for (int i = 0; i < nc; ++i) {
+      history[(first + i) / B] += p[i];
+      // The listing's order (sample, blade, station): the last failure named.
+      if (failed[i] >= 0) {
+        diagnostics.emission_failed = true;
+        diagnostics.emission_failed_station = failed[i];
       }
     }
   }
-  for (int i = 0; i < 3; ++i) { dx[i] *= omega; ddx[i] *= omega * omega; dF[i] *= omega; }
-  SourceState s;
-  double X[3], Xd[3], Xdd[3], L[3], Ld[3];
-  Rotate(rot, x, X);
-  Rotate(rot, dx, Xd);
-  Rotate(rot, ddx, Xdd);
-  Rotate(rot, F, L);
-  Rotate(rot, dF, Ld);
-  for (int i = 0; i < 3; ++i) {
-    s.y[i] = rotor.hub_position[i] + rotor.hub_velocity[i] * tau + X[i];
-    s.v[i] = rotor.hub_velocity[i] + Xd[i];
-    s.a[i] = Xdd[i];
-    s.l[i] = -L[i];
-    s.ldot[i] = -Ld[i];
-  }
-  return s;
 }
 
 }  // namespace
@@ -481,64 +616,54 @@ void Heron1Spectrum(const Rotor& rotor, const Heron1Coefficients& coefficients, 
   const int KX = coefficients.KX, KF = coefficients.KF;
   const HubRetardation hub = RetardHub(rotor, observer, c0);
   const int N = static_cast<int>(coefficients.stations.size());
-  // Periodic rotors: one constant rotation, value-only positions in the
-  // iteration, one sincos per evaluation (the same model and iteration as
-  // the general path below, which re-evaluates the attitude at every time).
-  const bool periodic = IsPeriodic(rotor);
-  const ShaftRotation rot = periodic ? ConstantShaftRotation(rotor) : ShaftRotation{};
 
-  for (int m = 0; m < samples; ++m) {
-    const double t = m * dT;
-    double xo[3];  // item 16
-    for (int i = 0; i < 3; ++i) xo[i] = observer[i] + V[i] * (t - 0.5 * T);
-    double p = 0.0;
-    for (int b = 0; b < B; ++b) {
-      const double psi_b = rotor.psi0 + 2.0 * kPi * b / B;  // item 17
-      double tau1 = hub.tau0;  // the hub's propagation time starts the first station
-      for (int n = 0; n < N; ++n) {
-        // Report 3.2.2 and the listing (statements 210-260): tau <- |x_o - y(t - tau)| / c,
-        // with 1, 3, 10, 20 position harmonics admitted as the change falls
-        // below 1e-3, 1e-4, 5e-5, 1e-5 s, never more than KX, ending when the
-        // change is below 1e-5 s with all KX harmonics.
-        int kk = 1;
-        bool done = false;
-        for (int iter = 1; !done; ++iter) {
-          const double tau0 = tau1;
-          double y[3];
-          if (periodic) {
-            Heron1PositionFast(rotor, rot, coefficients.stations[n], psi_b, t - tau0, kk, y);
-          } else {
+  if (IsPeriodic(rotor) && coefficients.fixed.num_stations == N && N > 0) {
+    Heron1PeriodicHistory(rotor, coefficients, c0, observer, hub, history.data(), diagnostics);
+  } else {
+    // The general path: the attitude re-evaluated at every source time.
+    for (int m = 0; m < samples; ++m) {
+      const double t = m * dT;
+      double xo[3];  // item 16
+      for (int i = 0; i < 3; ++i) xo[i] = observer[i] + V[i] * (t - 0.5 * T);
+      double p = 0.0;
+      for (int b = 0; b < B; ++b) {
+        const double psi_b = rotor.psi0 + 2.0 * kPi * b / B;  // item 17
+        double tau1 = hub.tau0;  // the hub's propagation time starts the first station
+        for (int n = 0; n < N; ++n) {
+          // The iteration of Heron1PeriodicHistory (statements 210-260).
+          int kk = 1;
+          bool done = false;
+          for (int iter = 1; !done; ++iter) {
+            const double tau0 = tau1;
+            double y[3];
             Heron1Position(rotor, coefficients, n, psi_b, t - tau0, kk, y);
+            const double d[3] = {xo[0] - y[0], xo[1] - y[1], xo[2] - y[2]};
+            tau1 = std::sqrt(Dot(d, d)) / c0;
+            if (iter > 50) {
+              diagnostics.emission_failed = true;
+              diagnostics.emission_failed_station = n;
+              break;
+            }
+            const double er = std::abs(tau1 - tau0);
+            if (er > 1e-3) kk = 1;
+            else if (er > 1e-4) kk = 3;
+            else if (er > 5e-5) kk = 10;
+            else if (er > 1e-5) kk = 20;
+            else if (kk == KX) done = true;
+            else kk = KX;
+            kk = std::min(kk, KX);
           }
-          const double d[3] = {xo[0] - y[0], xo[1] - y[1], xo[2] - y[2]};
-          tau1 = std::sqrt(Dot(d, d)) / c0;
-          if (iter > 50) {
-            diagnostics.emission_failed = true;
-            diagnostics.emission_failed_station = n;
-            break;
-          }
-          const double er = std::abs(tau1 - tau0);
-          if (er > 1e-3) kk = 1;
-          else if (er > 1e-4) kk = 3;
-          else if (er > 5e-5) kk = 10;
-          else if (er > 1e-5) kk = 20;
-          else if (kk == KX) done = true;
-          else kk = KX;
-          kk = std::min(kk, KX);
+          const SourceState s = EvaluateHeron1Source(rotor, coefficients, n, psi_b, t - tau1, KX, KF);
+          double r_vec[3];
+          for (int i = 0; i < 3; ++i) r_vec[i] = xo[i] - s.y[i];
+          const double r = std::sqrt(Dot(r_vec, r_vec));
+          double D;
+          p += CompactLoadingPressure(r_vec, r, s.v, s.a, s.l, s.ldot, c0, &D);
+          diagnostics.Note(n, D, r);
         }
-        const double tp = t - tau1;
-        const SourceState s =
-            periodic ? Heron1SourceFast(rotor, rot, coefficients.stations[n], psi_b, tp, KX, KF)
-                     : EvaluateHeron1Source(rotor, coefficients, n, psi_b, tp, KX, KF);
-        double r_vec[3];
-        for (int i = 0; i < 3; ++i) r_vec[i] = xo[i] - s.y[i];
-        const double r = std::sqrt(Dot(r_vec, r_vec));
-        double D;
-        p += CompactLoadingPressure(r_vec, r, s.v, s.a, s.l, s.ldot, c0, &D);
-        diagnostics.Note(n, D, r);
       }
+      history[m] = p;
     }
-    history[m] = p;
   }
   // Item 38: C = (2B/M) sum_m p_m cos(m k 2 pi B / M), likewise S.
   // cos and sin of 2 pi i / (M / B) are tabulated once (i = m k mod M / B).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "heron/source_table.hpp"
 #include "heron/units.hpp"
 
 namespace heron {
@@ -69,7 +70,51 @@ Heron1Coefficients ComputeHeron1Coefficients(const Rotor& rotor, Geometry geomet
     }
     out.stations.push_back(std::move(st));
   }
+  if (IsPeriodic(rotor)) {
+    double R[3][3];
+    ConstantShaftRotation(rotor, R);
+    Heron1FixedAxes& f = out.fixed;
+    f.num_stations = static_cast<int>(out.stations.size());
+    f.K = std::max(out.KX, out.KF);
+    const std::size_t size = static_cast<std::size_t>(f.num_stations) * (f.K + 1) * 6;
+    f.position.assign(size, 0.0);
+    f.force.assign(size, 0.0);
+    for (int n = 0; n < f.num_stations; ++n) {
+      const Heron1Station& st = out.stations[n];
+      for (int k = 0; k <= f.K; ++k) {
+        double* P = f.position.data() + (static_cast<std::size_t>(n) * (f.K + 1) + k) * 6;
+        double* F = f.force.data() + (static_cast<std::size_t>(n) * (f.K + 1) + k) * 6;
+        for (int j = 0; j < 3; ++j) {
+          for (int i = 0; i < 3; ++i) {
+            if (k <= out.KX) {
+              P[j] += R[j][i] * st.x[i].cos[k];
+              P[3 + j] += R[j][i] * st.x[i].sin[k];
+            }
+            if (k <= out.KF) {
+              F[j] -= R[j][i] * st.F[i].cos[k];
+              F[3 + j] -= R[j][i] * st.F[i].sin[k];
+            }
+          }
+        }
+      }
+    }
+  }
   return out;
+}
+
+void ConstantShaftRotation(const Rotor& rotor, double R[3][3]) {
+  const double theta = rotor.theta0;
+  const double phip = std::atan(std::cos(theta) * std::tan(rotor.phi0));  // phi' (Euler roll)
+  const double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(phip), sp = std::sin(phip);
+  const double chi = Heading(rotor), cc = std::cos(chi), sc = std::sin(chi);
+  // x = Ry(theta) Rx(phi') x' (eq. 4); X = x cos chi + y sin chi,
+  // Y = x sin chi - y cos chi, Z = -z (eq. 5).
+  const double A[3][3] = {{ct, sp * st, cp * st}, {0.0, cp, -sp}, {-st, sp * ct, cp * ct}};
+  for (int j = 0; j < 3; ++j) {
+    R[0][j] = cc * A[0][j] + sc * A[1][j];
+    R[1][j] = sc * A[0][j] - cc * A[1][j];
+    R[2][j] = -A[2][j];
+  }
 }
 
 SourceState EvaluateHeron1Source(const Rotor& rotor, const Heron1Coefficients& coefficients,

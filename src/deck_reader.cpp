@@ -89,7 +89,25 @@ bool ParseFortranInt(std::string_view text, int& value) {
   return result.ec == std::errc() && result.ptr == end;
 }
 
-std::string Quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+// The text found, quoted for a one-line message: control bytes (a tab, a
+// NUL from a binary file) are shown as \t or \xNN, not sent to the terminal.
+std::string Quoted(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\t') {
+      out += "\\t";
+    } else if (byte < 0x20 || byte == 0x7f) {
+      const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[byte >> 4];
+      out += hex[byte & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
 
 struct Card {
   int line = 0;      // 1-based line of the file

@@ -1,6 +1,7 @@
 #include "heron/footprint.hpp"
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
@@ -10,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "heron/acoustics.hpp"
@@ -101,6 +103,16 @@ bool NeedsLimitScan(const Rotor& rotor, const RotorPhaseOne& p1, const Vec3& x0,
   // The observer-hub offset changes by at most V (T + u) over the window.
   const double u_max = (d + p1.max_extent + speed * T) / (c0 - speed);
   return d - p1.max_extent - speed * (T + u_max) < 0.5 * rotor.radius;
+}
+
+// Observers per Phase II task; HERON_GRAIN overrides it (for measuring).
+std::size_t GrainSize() {
+  static const std::size_t grain = [] {
+    const char* text = std::getenv("HERON_GRAIN");
+    const long value = text ? std::atol(text) : 0;
+    return value > 0 ? static_cast<std::size_t>(value) : std::size_t{8};
+  }();
+  return grain;
 }
 
 struct ObserverOutcome {
@@ -291,21 +303,39 @@ Footprint EvaluateObservers(const RotorCase& rc, const PhaseOne& phase_one,
 
   // Phase II: each observer is computed by one task from read-only Phase I
   // data into its own slots, so results do not depend on the thread count.
+  // Scratch is per worker (allocated once per thread, not per range), and a
+  // kernel's diagnostics go to a local copy, stored once per observer.
+  int kmax = 1, hist = 1;
+  for (int h = 0; h < H; ++h) {
+    kmax = std::max(kmax, phase_one.rotors[h].num_harmonics);
+    hist = std::max(hist, rc.rotors[h].heron1.M);
+  }
+  struct Scratch {
+    std::vector<double> C, S, C2, S2, history, scratch, nodes, weights;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratches([&] {
+    Scratch w;
+    w.C.resize(kmax); w.S.resize(kmax); w.C2.resize(kmax); w.S2.resize(kmax);
+    w.history.resize(hist);
+    w.scratch.resize(SourceTimeScratchSize(kmax));
+    return w;
+  });
   auto evaluate = [&](const tbb::blocked_range<std::size_t>& range) {
-    int kmax = 1, hist = 1;
-    for (int h = 0; h < H; ++h) {
-      kmax = std::max(kmax, phase_one.rotors[h].num_harmonics);
-      hist = std::max(hist, rc.rotors[h].heron1.M);
-    }
-    std::vector<double> C(kmax), S(kmax), C2(kmax), S2(kmax), history(hist);
-    std::vector<double> scratch(SourceTimeScratchSize(kmax));
-    std::vector<double> nodes, weights;
+    Scratch& w = scratches.local();
+    std::vector<double>& C = w.C;
+    std::vector<double>& S = w.S;
+    std::vector<double>& C2 = w.C2;
+    std::vector<double>& S2 = w.S2;
+    std::vector<double>& history = w.history;
+    std::vector<double>& scratch = w.scratch;
+    std::vector<double>& nodes = w.nodes;
+    std::vector<double>& weights = w.weights;
     for (std::size_t j = range.begin(); j != range.end(); ++j) {
       const Vec3& x0 = positions[j];
       for (int h = 0; h < H; ++h) {
         const Rotor& rotor = rc.rotors[h];
         const RotorPhaseOne& p1 = phase_one.rotors[h];
-        ObserverOutcome& out = outcomes[j * H + h];
+        ObserverOutcome out;
         const int K = p1.num_harmonics;
         if (options.mode == Mode::kHeron1) {
           Heron1Spectrum(rotor, p1.coefficients, rc.c0, x0, history, C.data(), S.data(), out.diagnostics);
@@ -356,13 +386,17 @@ Footprint EvaluateObservers(const RotorCase& rc, const PhaseOne& phase_one,
         }
         for (int i = 0; i < 3; ++i) spec.retarded_hub[j * 3 + i] = hub.retarded_hub[i];
         spec.hub_mach[j] = m0;
+        outcomes[j * H + h] = out;
       }
     }
   };
   // An arena of the requested size, so that N threads really run even beyond
   // the core count (ThreadScope lifts TBB's worker limit to match).
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, J, 1), evaluate); });
+  // Grain: observers per task (BENCHMARKS.md, "grain"); a task of heron1 mode
+  // is then about 0.5 ms, of exact mode more, and the tail stays short.
+  const std::size_t grain = GrainSize();
+  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, J, grain), evaluate); });
   CheckDiagnostics(rc, outcomes, J, name_of);
 
   fp.groups = CombineGroups(rc, fp.rotors, J);

@@ -19,6 +19,12 @@
 #include "heron/units.hpp"
 #include "heron/writers.hpp"
 
+#ifdef HERON_WITH_MPI  // --- MPI-IO (issue 6): see include/heron/mpi_run.hpp ---
+#include <mpi.h>
+
+#include "heron/mpi_run.hpp"
+#endif  // --- end MPI-IO ---
+
 namespace heron {
 namespace {
 
@@ -101,6 +107,12 @@ struct Hdf5FootprintWriter::State {
   std::vector<Source> sources;
   Handle total_oaspl, total_dba;
   Handle x_scale, y_scale, harmonic_scale, observer_scale;
+#ifdef HERON_WITH_MPI  // --- MPI-IO: a file opened on `comm` by every rank alike ---
+  MPI_Comm comm = MPI_COMM_NULL;  // MPI_COMM_NULL: a serial file
+  int rank = 0;
+  bool block_write = false;  // in WriteBlock: every rank writes its own block
+  Handle dxpl;               // collective transfers
+#endif  // --- end MPI-IO ---
 
   explicit State(const std::string& path) : target(path), output(path) {}
 
@@ -167,12 +179,34 @@ struct Hdf5FootprintWriter::State {
              const std::vector<T>& data, const std::string& name) const {
     hsize_t total = 1;
     for (hsize_t c : count) total *= c;
+#ifdef HERON_WITH_MPI  // --- MPI-IO: every rank takes part in every write ---
+    // Blocks: each rank its own (possibly empty) block. Everything else
+    // (coordinates, harmonic numbers) holds the same values on every rank:
+    // rank 0 writes them, the others an empty selection.
+    if (comm != MPI_COMM_NULL && (total == 0 || (!block_write && rank != 0))) {
+      const Handle file_space(Check(H5Dget_space(set), name), H5Sclose);
+      Check(H5Sselect_none(file_space), name);
+      const hsize_t one = 1;
+      const Handle memory_space(Check(H5Screate_simple(1, &one, nullptr), name), H5Sclose);
+      Check(H5Sselect_none(memory_space), name);
+      const hid_t type = std::is_same_v<T, int> ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
+      const T dummy{};
+      Check(H5Dwrite(set, type, memory_space, file_space, dxpl, &dummy), name);
+      return;
+    }
+#endif  // --- end MPI-IO ---
     if (total == 0) return;
     const Handle file_space(Check(H5Dget_space(set), name), H5Sclose);
     Check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), name);
     const Handle memory_space(
         Check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), name), H5Sclose);
     const hid_t type = std::is_same_v<T, int> ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
+#ifdef HERON_WITH_MPI  // --- MPI-IO: collective transfer; see WriteCollective ---
+    if (comm != MPI_COMM_NULL) {
+      Check(H5Dwrite(set, type, memory_space, file_space, dxpl, data.data()), name);
+      return;
+    }
+#endif  // --- end MPI-IO ---
     Check(H5Dwrite(set, type, memory_space, file_space, H5P_DEFAULT, data.data()), name);
   }
 
@@ -292,7 +326,23 @@ Hdf5FootprintWriter::Hdf5FootprintWriter(const std::string& path, const RotorCas
   // The 1.8 format moves large attributes (the case text) to dense storage.
   const Handle fapl(s.Check(H5Pcreate(H5P_FILE_ACCESS), "file properties"), H5Pclose);
   s.Check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "file properties");
-  s.file = Handle(s.Check(H5Fcreate(s.output.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create"),
+  std::string create_path = s.output.temp_path();
+#ifdef HERON_WITH_MPI  // --- MPI-IO: one file, rank 0's temporary, opened by every rank ---
+  // Every rank made its own (empty) AtomicOutputFile above, removed again
+  // when the writer goes; rank 0's is the file, committed by rank 0 only.
+  s.comm = mpi::WriterCommunicator();
+  if (s.comm != MPI_COMM_NULL) {
+    MPI_Comm_rank(s.comm, &s.rank);
+    int length = static_cast<int>(create_path.size());
+    MPI_Bcast(&length, 1, MPI_INT, 0, s.comm);
+    create_path.resize(static_cast<std::size_t>(length));
+    MPI_Bcast(create_path.data(), length, MPI_CHAR, 0, s.comm);
+    s.Check(H5Pset_fapl_mpio(fapl, s.comm, MPI_INFO_NULL), "MPI-IO file access");
+    s.dxpl = Handle(s.Check(H5Pcreate(H5P_DATASET_XFER), "transfer properties"), H5Pclose);
+    s.Check(H5Pset_dxpl_mpio(s.dxpl, H5FD_MPIO_COLLECTIVE), "collective transfers");
+  }
+#endif  // --- end MPI-IO ---
+  s.file = Handle(s.Check(H5Fcreate(create_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create"),
                   H5Fclose);
   s.StringAttribute(s.file, "Conventions", "CF-1.8");
   s.StringAttribute(s.file, "title", rotor_case.title.empty() ? rotor_case.source_name : rotor_case.title);
@@ -415,6 +465,13 @@ void Hdf5FootprintWriter::BeginSet(const ObserverSet& set) {
 void Hdf5FootprintWriter::WriteBlock(std::size_t first, const Footprint& block) {
   State& s = *state_;
   if (!s.created) s.CreateVariables(block);
+#ifdef HERON_WITH_MPI  // --- MPI-IO: from here each rank writes its own block ---
+  s.block_write = true;
+  struct Reset {
+    bool& flag;
+    ~Reset() { flag = false; }
+  } reset{s.block_write};
+#endif  // --- end MPI-IO ---
   const std::size_t count = block.rotors.empty() ? 0 : block.rotors[0].hub_mach.size();
   for (const auto* list : {&block.rotors, &block.groups}) {
     for (const RotorSpectra& r : *list) {
@@ -426,7 +483,11 @@ void Hdf5FootprintWriter::WriteBlock(std::size_t first, const Footprint& block) 
       }
     }
   }
+#ifdef HERON_WITH_MPI  // --- MPI-IO: an empty block still takes part in the collective writes ---
+  if (count == 0 && s.comm == MPI_COMM_NULL) return;
+#else
   if (count == 0) return;
+#endif  // --- end MPI-IO ---
   std::vector<hsize_t> start2, count2, start3, count3;
   if (s.kind == ObserverSetKind::kGrid) {
     if (first % s.nx != 0 || count % s.nx != 0)
@@ -512,6 +573,12 @@ void Hdf5FootprintWriter::Finish(const ConvergenceSummary& convergence) {
   s.CloseSet();
   s.Check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), "flush");
   s.file.Reset();
+#ifdef HERON_WITH_MPI  // --- MPI-IO: closed on every rank; rank 0 owns the file ---
+  if (s.comm != MPI_COMM_NULL) {
+    s.dxpl.Reset();
+    if (s.rank != 0) return;
+  }
+#endif  // --- end MPI-IO ---
   s.output.Commit();
 }
 

@@ -28,6 +28,13 @@
 #include "heron/rotor_case.hpp"
 #include "heron/writers.hpp"
 
+// --- MPI and sweeps (issue 6) ---
+#include "heron/sweep.hpp"
+#ifdef HERON_WITH_MPI
+#include "heron/mpi_run.hpp"
+#endif
+// --- end MPI and sweeps ---
+
 namespace {
 
 struct RunArguments {
@@ -230,6 +237,9 @@ int Run(RunArguments& args, const std::string& history) {
 int main(int argc, char** argv) {
   // SIGINT/SIGTERM remove every temporary output file before exiting.
   heron::InstallSignalCleanup();
+#ifdef HERON_WITH_MPI  // --- MPI (issue 6): initialised for the life of main() ---
+  heron::mpi::Session mpi_session(argc, argv);
+#endif  // --- end MPI ---
   CLI::App app{"HERON: harmonic noise of helicopter rotors at fixed observers", "heron"};
   app.set_version_flag("--version", std::string("heron ") + heron::ProgramVersion());
   app.require_subcommand(1);
@@ -239,6 +249,11 @@ int main(int argc, char** argv) {
   CLI::App* export_command = app.add_subcommand("export", "");
   heron::ExportOptions export_options;
   heron::AddExportOptions(*export_command, export_options);
+  // --- sweeps (issue 6) ---
+  CLI::App* sweep = app.add_subcommand("sweep", "evaluate every case of a list into one HDF5 file");
+  heron::SweepArguments sweep_args;
+  heron::AddSweepOptions(*sweep, sweep_args);
+  // --- end sweeps ---
 
   try {
     app.parse(argc, argv);
@@ -254,6 +269,15 @@ int main(int argc, char** argv) {
       std::cerr << "heron: export: " << summary.BriefReport() << "\n";
       return 0;
     }
+    // --- MPI and sweeps (issue 6) ---
+    if (*sweep) return heron::RunSweep(sweep_args, HistoryLine(argc, argv));
+#ifdef HERON_WITH_MPI
+    if (mpi_session.size() > 1) {
+      return heron::mpi::RunDistributed({args.case_path, args.hdf5_path, args.csv_path, args.report,
+                                         args.options, HistoryLine(argc, argv)});
+    }
+#endif
+    // --- end MPI and sweeps ---
     return Run(args, HistoryLine(argc, argv));
   } catch (const heron::InputError& e) {
     std::cerr << "heron: error: " << e.what() << "\n";

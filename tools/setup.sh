@@ -9,6 +9,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev
   python3 python3-numpy python3-h5py
   libgdal-dev gdal-bin netcdf-bin python3-xarray python3-netcdf4 python3-matplotlib
+  clang-14 libclang-rt-14-dev  # tools/fuzz.sh: libFuzzer (gcc has none)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -17,11 +17,28 @@ struct Heron1Station {
   AzimuthSeries F[3];      // F_x', F_y', F_z' on the blade (N), harmonics 0..KF
 };
 
+// Periodic rotors (no pitch or roll rate): shaft -> fixed axes is one
+// constant rotation, so the series are rotated once in Phase I. Harmonics
+// 0..K, K = max(KX, KF), zero beyond KX (positions) or KF (forces); entry
+// [(n * (K + 1) + k) * 6 + j] is the cos coefficient of fixed-axes component
+// j (X, Y, Z) for j < 3 and the sin coefficient of component j - 3 otherwise.
+struct Heron1FixedAxes {
+  int num_stations = 0;  // 0: not computed (rotor not periodic)
+  int K = 0;
+  std::vector<double> position;  // source position relative to the hub, m
+  std::vector<double> force;     // force on the air (minus the blade load), N
+};
+
 struct Heron1Coefficients {
   int KX = 0;
   int KF = 0;
   std::vector<Heron1Station> stations;
+  Heron1FixedAxes fixed;  // the stations' series in fixed axes (periodic rotors)
 };
+
+// The constant shaft -> fixed rotation of a periodic rotor (eq. 4 at theta0
+// and phi'0, then eq. 5): X - X_H(tau) = R x'.
+void ConstantShaftRotation(const Rotor& rotor, double R[3][3]);
 
 Heron1Coefficients ComputeHeron1Coefficients(const Rotor& rotor, Geometry geometry);
 
