@@ -19,6 +19,7 @@
 #include "heron/error.hpp"
 #include "heron/kinematics.hpp"
 #include "heron/source_table.hpp"
+#include "heron/tsan_sync.hpp"
 #include "heron/units.hpp"
 
 namespace heron {
@@ -396,7 +397,17 @@ Footprint EvaluateObservers(const RotorCase& rc, const PhaseOne& phase_one,
   // Grain: observers per task (BENCHMARKS.md, "grain"); a task of heron1 mode
   // is then about 0.5 ms, of exact mode more, and the tail stays short.
   const std::size_t grain = GrainSize();
-  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, J, grain), evaluate); });
+  const char token = 0;
+  TsanRelease(&token);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, J, grain),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        TsanAcquire(&token);
+                        evaluate(r);
+                        TsanRelease(&token);
+                      });
+  });
+  TsanAcquire(&token);
   CheckDiagnostics(rc, outcomes, J, name_of);
 
   fp.groups = CombineGroups(rc, fp.rotors, J);

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <string>
 
+#include <hdf5.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -235,6 +236,9 @@ int Run(RunArguments& args, const std::string& history) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // HDF5's exit handler would close files again after a failed close (a full
+  // disk) and crash; the writers close everything themselves.
+  H5dont_atexit();
   // SIGINT/SIGTERM remove every temporary output file before exiting.
   heron::InstallSignalCleanup();
 #ifdef HERON_WITH_MPI  // --- MPI (issue 6): initialised for the life of main() ---

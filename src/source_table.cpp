@@ -1,4 +1,5 @@
 #include "heron/source_table.hpp"
+#include "heron/tsan_sync.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -48,7 +49,15 @@ SourceTable BuildSourceTable(const Rotor& rotor, int samples_per_revolution, Geo
       t.ldx[i] = s.ldot[0]; t.ldy[i] = s.ldot[1]; t.ldz[i] = s.ldot[2];
     }
   };
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, size, 256), fill);
+  const char token = 0;
+  TsanRelease(&token);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, size, 256),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      TsanAcquire(&token);
+                      fill(r);
+                      TsanRelease(&token);
+                    });
+  TsanAcquire(&token);
   return t;
 }
 
