@@ -203,4 +203,11 @@ per-thread scratch.
 {memory}
 ```
 """
+# Sections measured by hand (quiet-machine checks, MPI) follow this marker in
+# BENCHMARKS.md; they are kept when the generated part is rewritten.
+MARKER = "<!-- measured by hand below: kept by bench/report.py -->"
+if os.path.exists(md_path):
+    old = open(md_path).read()
+    if MARKER in old:
+        md = md.rstrip("\n") + "\n\n" + old[old.index(MARKER):]
 open(md_path, "w").write(md)
