@@ -12,17 +12,8 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 start=$(date +%s)
-packages=(openmpi-bin libopenmpi-dev libhdf5-openmpi-dev hdf5-tools python3-h5py netcdf-bin)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
-  echo "mpi-test: installing ${missing[*]}" >&2
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
-fi
+# The MPI packages are installed here only, never by the README's commands.
+bash tools/setup.sh openmpi-bin libopenmpi-dev libhdf5-openmpi-dev
 
 # The serial reference: tools/test.sh's build/heron when it is current (has
 # `heron sweep`); otherwise a separate build-mpi-reference/ (build/ is never

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package HERON needs to build, test and plot.
+# Installs every Debian 12 package HERON needs to build, test and plot, and
+# any further packages named as arguments (tools/mpi-test.sh adds OpenMPI).
 # Safe to run repeatedly: only missing packages are installed.
 set -euo pipefail
 packages=(
@@ -10,6 +11,7 @@ packages=(
   python3 python3-numpy python3-h5py
   libgdal-dev gdal-bin netcdf-bin python3-xarray python3-netcdf4 python3-matplotlib
   clang-14 libclang-rt-14-dev  # tools/fuzz.sh: libFuzzer (gcc has none)
+  "$@"
 )
 missing=()
 for p in "${packages[@]}"; do
