@@ -33,19 +33,6 @@ constexpr std::size_t kBlocksPerRank = 4;
 
 double Now() { return MPI_Wtime(); }
 
-// Runs `f`, turning an exception into this rank's Failure.
-template <typename F>
-Failure Try(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return {2, e.what()};
-  } catch (const std::exception& e) {
-    return {1, e.what()};
-  }
-  return {};
-}
-
 // A failure inside a collective HDF5 call sequence cannot be agreed on (the
 // other ranks may be blocked in the same call): end the job. MPI_Abort makes
 // mpirun send SIGTERM to every rank, whose handler removes the temporary
@@ -60,7 +47,7 @@ Failure Try(F&& f) {
 
 template <typename F>
 void Collective(int rank, F&& f) {
-  const Failure failure = Try(std::forward<F>(f));
+  const Failure failure = CaptureFailure(std::forward<F>(f));
   if (failure.code != 0) AbortJob(rank, failure.message);
 }
 
@@ -128,7 +115,7 @@ int RunDistributed(const RunRequest& request) {
   std::unique_ptr<ThreadScope> threads;
   std::vector<ObserverSet> sets;
   double phase_one_s = 0.0;
-  Failure failure = Try([&] {
+  Failure failure = CaptureFailure([&] {
     if (!req.csv_path.empty() || req.report) {
       throw InputError("--csv and --report are not available with " + std::to_string(ranks) +
                        " MPI ranks (only the HDF5 output is written collectively); run them with "
@@ -150,7 +137,7 @@ int RunDistributed(const RunRequest& request) {
 
   const WriterScope scope(comm);
   std::unique_ptr<Hdf5FootprintWriter> hdf5;
-  failure = Try([&] {
+  failure = CaptureFailure([&] {
     hdf5 = std::make_unique<Hdf5FootprintWriter>(req.hdf5_path, rc, options.mode, options.as_printed,
                                                  req.history);
   });
@@ -187,7 +174,7 @@ int RunDistributed(const RunRequest& request) {
       for (std::size_t j = 0; j < count; ++j) positions[j] = set.Position(first + j);
       Footprint block;
       t0 = Now();
-      failure = Try([&] {
+      failure = CaptureFailure([&] {
         block = EvaluateObservers(rc, *phase_one, positions, [&](std::size_t j) -> std::pair<std::string, std::string> {
           const std::size_t i = first + j;
           if (plain) {
@@ -237,7 +224,7 @@ int RunDistributed(const RunRequest& request) {
   // Finish: collective attributes and close on every rank, then rank 0
   // renames the temporary file onto the target (the only non-collective
   // step, whose failure the ranks agree on below).
-  failure = Try([&] { hdf5->Finish(convergence); });
+  failure = CaptureFailure([&] { hdf5->Finish(convergence); });
   io_s += Now() - t0;
   if (const Failure f = Agree(comm, failure); f.code != 0) {
     hdf5.reset();

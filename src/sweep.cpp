@@ -273,23 +273,6 @@ void MergeCases(const std::string& target, const std::string& list_path, const s
   output.Commit();
 }
 
-struct Failure {
-  int code = 0;
-  std::string message;
-};
-
-template <typename F>
-Failure Try(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return {2, e.what()};
-  } catch (const std::exception& e) {
-    return {1, e.what()};
-  }
-  return {};
-}
-
 }  // namespace
 
 int RunSweep(SweepArguments& args, const std::string& history) {
@@ -298,10 +281,7 @@ int RunSweep(SweepArguments& args, const std::string& history) {
 #ifdef HERON_WITH_MPI
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  auto agree = [&](const Failure& f) {
-    const mpi::Failure a = mpi::Agree(MPI_COMM_WORLD, {f.code, f.message});
-    return Failure{a.code, a.message};
-  };
+  auto agree = [&](const Failure& f) { return mpi::Agree(MPI_COMM_WORLD, f); };
 #else
   auto agree = [](const Failure& f) { return f; };
 #endif
@@ -317,7 +297,7 @@ int RunSweep(SweepArguments& args, const std::string& history) {
 
   std::vector<SweepCase> cases;
   std::string work;  // temporary directory beside the output, for the cases' files
-  Failure failure = Try([&] {
+  Failure failure = CaptureFailure([&] {
     cases = ReadSweepList(args.list_path);
     if (rank == 0) {
       const fs::path dir = fs::path(args.hdf5_path).parent_path();
@@ -355,7 +335,7 @@ int RunSweep(SweepArguments& args, const std::string& history) {
   // each round, so one bad case stops the sweep with one message.
   for (std::size_t round = 0; round * ranks < cases.size(); ++round) {
     const std::size_t i = round * ranks + rank;
-    failure = Try([&] {
+    failure = CaptureFailure([&] {
       if (i >= cases.size()) return;
       const auto t0 = std::chrono::steady_clock::now();
       const RotorCase rc = ReadCase(cases[i].path);
@@ -379,7 +359,7 @@ int RunSweep(SweepArguments& args, const std::string& history) {
       return fail(f);
     }
   }
-  failure = Try([&] {
+  failure = CaptureFailure([&] {
     if (rank == 0) MergeCases(args.hdf5_path, args.list_path, cases, files, history);
   });
   cleanup();

@@ -26,6 +26,26 @@ std::string FormatNumber(double value);
 [[noreturn]] void ThrowInputError(const std::string& where, const std::string& subject,
                                   const std::string& expected, const std::string& found);
 
+// An error caught where a process reports it: exit code 2 for an
+// InputError, 1 for any other failure, 0 for none.
+struct Failure {
+  int code = 0;
+  std::string message;
+};
+
+// Runs `f`, turning an exception into a Failure.
+template <typename F>
+Failure CaptureFailure(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return {2, e.what()};
+  } catch (const std::exception& e) {
+    return {1, e.what()};
+  }
+  return {};
+}
+
 // Collects violations, then throws them as one InputError (one per line).
 class ErrorList {
  public:

@@ -21,6 +21,8 @@
 
 #include <mpi.h>
 
+#include "heron/error.hpp"
+
 #include "heron/footprint.hpp"
 
 namespace heron::mpi {
@@ -57,10 +59,6 @@ int RunDistributed(const RunRequest& request);
 
 // The failure of the lowest-numbered failing rank, agreed by every rank
 // (collective; code 0: no rank failed).
-struct Failure {
-  int code = 0;
-  std::string message;
-};
 Failure Agree(MPI_Comm comm, const Failure& mine);
 
 // The communicator Hdf5FootprintWriter opens its files on (MPI-IO, collective
