@@ -98,6 +98,36 @@ if(HERON_NATIVE)
   target_compile_options(heron_core PUBLIC -march=native)
 endif()
 
+# Phase II's vectorised loops (src/acoustics_simd.cpp), compiled once per
+# x86-64 instruction-set level and chosen at run time (src/acoustics.cpp), so
+# the default build uses AVX2 or AVX-512 where the CPU has them and gives
+# the same bits everywhere: no FMA contraction, and AVX-512F does not imply
+# FMA (src/acoustics_simd.hpp). HERON_NATIVE builds one level, "native", for
+# this machine only (FMA allowed: its results may differ in the last bits).
+if(HERON_NATIVE)
+  set(HERON_SIMD_LEVELS native)
+  set(HERON_SIMD_FLAGS_native -march=native)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(HERON_SIMD_LEVELS sse2 avx2 avx512)
+  set(HERON_SIMD_FLAGS_sse2 "")
+  set(HERON_SIMD_FLAGS_avx2 -mavx2)
+  set(HERON_SIMD_FLAGS_avx512 -mavx512f)
+else()
+  set(HERON_SIMD_LEVELS generic)
+  set(HERON_SIMD_FLAGS_generic "")
+endif()
+foreach(level IN LISTS HERON_SIMD_LEVELS)
+  add_library(heron_simd_${level} OBJECT src/acoustics_simd.cpp)
+  target_compile_features(heron_simd_${level} PRIVATE cxx_std_20)
+  target_compile_definitions(heron_simd_${level} PRIVATE HERON_SIMD_LEVEL=${level})
+  target_compile_options(heron_simd_${level} PRIVATE -fno-math-errno
+                         $<IF:$<BOOL:${HERON_NATIVE}>,-ffp-contract=fast,-ffp-contract=off> ${HERON_SIMD_FLAGS_${level}})
+  target_link_libraries(heron_simd_${level} PRIVATE heron_warnings)
+  target_sources(heron_core PRIVATE $<TARGET_OBJECTS:heron_simd_${level}>)
+  string(TOUPPER ${level} upper)
+  target_compile_definitions(heron_core PRIVATE HERON_SIMD_HAVE_${upper})
+endforeach()
+
 add_executable(heron src/main.cpp)
 target_link_libraries(heron PRIVATE heron::core heron_warnings CLI11::CLI11)
 install(TARGETS heron)

@@ -3,6 +3,7 @@
 #   kernel_bench     BM_SourceTimeKernel/<K>/<N>, BM_Heron1Kernel, BM_Heron1Baseline
 #   footprint_bench  BM_Footprint/<mode>/<threads> (UseRealTime), Phase I, sweeps
 #   memory_probe     peak resident memory of EvaluateFootprint on a large grid
+# bench_main.cpp picks the kernels' SIMD level from HERON_SIMD (unset: the best).
 # heron1_1969_baseline.cpp is the 1969-algorithm BASELINE, not library code.
 find_package(benchmark REQUIRED)
 
@@ -11,8 +12,8 @@ target_link_libraries(heron_bench_common PUBLIC heron::core PRIVATE heron_warnin
 target_compile_definitions(heron_bench_common PUBLIC HERON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(name kernel_bench footprint_bench)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE heron_bench_common heron_warnings benchmark::benchmark_main)
+  add_executable(${name} ${name}.cpp bench_main.cpp)
+  target_link_libraries(${name} PRIVATE heron_bench_common heron_warnings benchmark::benchmark)
 endforeach()
 
 add_executable(memory_probe memory_probe.cpp)

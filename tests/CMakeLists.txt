@@ -32,6 +32,7 @@ set(HERON_PHYSICS_TESTS
   physics/kinematics_test.cpp
   physics/h151_published_test.cpp
   physics/heron1_baseline_test.cpp
+  physics/simd_levels_test.cpp
 )
 set(HERON_E2E_TESTS
   e2e/cli_test.cpp
@@ -73,3 +74,13 @@ add_test(NAME NetcdfOpensHeronOutput
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/e2e/netcdf_open_test.py
                  $<TARGET_FILE:heron> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/netcdf_open_work)
 set_tests_properties(NetcdfOpensHeronOutput PROPERTIES LABELS e2e)
+
+# The per-level kernel objects define nothing but their entry points (a weak
+# copy of an inline function compiled for AVX-512 could be kept program-wide).
+set(heron_simd_objects "")
+foreach(level IN LISTS HERON_SIMD_LEVELS)
+  list(APPEND heron_simd_objects "$<TARGET_OBJECTS:heron_simd_${level}>")
+endforeach()
+add_test(NAME SimdObjectsDefineOnlyTheirEntryPoints
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit/simd_objects_check.sh ${heron_simd_objects})
+set_tests_properties(SimdObjectsDefineOnlyTheirEntryPoints PROPERTIES LABELS unit)

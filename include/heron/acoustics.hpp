@@ -10,6 +10,8 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "heron/coefficients.hpp"
@@ -87,9 +89,17 @@ void SourceTimeSpectrum(const Rotor& rotor, const SourceTable& table, double c0,
                         const Vec3& observer, int K, double* C, double* S, double* C_half,
                         double* S_half, std::span<double> scratch, KernelDiagnostics& diagnostics);
 
-// sin and cos of x to about 1 ulp for |x| < 1e5, written so that loops over
-// arrays of x vectorise (no library call).
-void SinCos(double x, double* s, double* c);
+// The vectorised loops of SourceTimeSpectrum and Heron1Spectrum exist once
+// per instruction-set level compiled in (x86-64: sse2, the baseline, avx2,
+// avx512; or "native" alone in a HERON_NATIVE build) and the best level the
+// CPU supports is used. Every level gives bitwise identical results (no FMA,
+// the same order of operations), so the choice changes the speed only.
+std::vector<std::string> SimdLevels();  // the supported levels, best last
+std::string ActiveSimdLevel();
+// "auto" (or empty) = the best supported level; otherwise one of
+// SimdLevels(), else std::invalid_argument naming the choices. Call before
+// the kernels run, not concurrently with them.
+void UseSimdLevel(std::string_view name);
 
 // Exact kinematics, observer-time dominant: at each observer time node the
 // emission time of every blade and station is solved by Newton's method to

@@ -34,6 +34,17 @@ inline AzimuthSeries Series(std::vector<double> a, std::vector<double> b) {
   return s;
 }
 
+// `count` ground observers (Z = 0) at x = x0 + dx j, y, named
+// "ground line observer j+1" (metres).
+inline std::vector<Observer> GroundLine(int count, double x0, double dx, double y) {
+  std::vector<Observer> line(count);
+  for (int j = 0; j < count; ++j) {
+    line[j].position = {x0 + dx * j, y, 0.0};
+    line[j].origin = "ground line observer " + std::to_string(j + 1);
+  }
+  return line;
+}
+
 inline Vec3 Spherical(double distance, double theta_from_z, double azimuth) {
   return {distance * std::sin(theta_from_z) * std::cos(azimuth),
           distance * std::sin(theta_from_z) * std::sin(azimuth),

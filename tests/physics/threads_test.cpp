@@ -15,15 +15,9 @@ namespace heron::physics_test {
 namespace {
 
 // The h151 rotor heard along a 40-point ground line under the flight path.
-RotorCase GroundLine() {
+RotorCase GroundLineCase() {
   RotorCase rc = ReadDeck(DataPath("h151.deck"));
-  rc.observers.clear();
-  for (int j = 0; j < 40; ++j) {
-    Observer o;
-    o.position = {-300.0 + 15.0 * j, 40.0, 0.0};  // m
-    o.origin = "ground line observer " + std::to_string(j + 1);
-    rc.observers.push_back(o);
-  }
+  rc.observers = GroundLine(40, -300.0, 15.0, 40.0);
   return rc;
 }
 
@@ -41,7 +35,7 @@ void ExpectBitwiseEqual(const std::vector<double>& a, const std::vector<double>&
 class ThreadCount : public ::testing::TestWithParam<Mode> {};
 
 TEST_P(ThreadCount, ResultIndependentOfThreadCount) {
-  const RotorCase rc = GroundLine();
+  const RotorCase rc = GroundLineCase();
   RunOptions options;
   options.mode = GetParam();
   options.threads = 1;
