@@ -51,11 +51,21 @@ inline VecD Sqrt(VecD x) {
   return r;
 }
 inline VecD Min(VecD a, VecD b) { return a < b ? a : b; }
-inline double Lowest(VecD v) {
-  double m = v[0];
-  for (int l = 1; l < kLanes; ++l) m = v[l] < m ? v[l] : m;
-  return m;
+// Horizontal reductions in log2(kLanes) shuffle steps: lane l meets lane
+// l ^ h for h = kLanes / 2, ..., 1 (min and max are exact, so the order is
+// immaterial).
+template <typename V, typename F>
+inline V Butterfly(V v, F combine) {
+  for (int h = kLanes / 2; h >= 1; h /= 2) {
+    VecMask partner;
+    for (int l = 0; l < kLanes; ++l) partner[l] = l ^ h;
+    v = combine(v, __builtin_shuffle(v, partner));
+  }
+  return v;
 }
+inline double Lowest(VecD v) { return Butterfly(v, [](VecD a, VecD b) { return a < b ? a : b; })[0]; }
+inline double Highest(VecD v) { return Butterfly(v, [](VecD a, VecD b) { return a > b ? a : b; })[0]; }
+inline bool Any(VecMask m) { return Butterfly(m, [](VecMask a, VecMask b) { return a | b; })[0] != 0; }
 inline int MinInt(int a, int b) { return a < b ? a : b; }
 
 constexpr double kTwoOverPi = 0.636619772367581343076;
@@ -186,21 +196,189 @@ void SourceTimeAccumulate(const SourceTimeInputs& in, int K, double* __restrict 
 }
 
 // heron1 mode, periodic rotors: the 1969 iteration of every (sample, blade)
-// chain, vectorised across chains. Chain c = m B + b (sample m, blade b)
+// chain, vectorised across chains. Chain (m, b) (sample m, blade b)
 // walks the stations in order, each station starting from the previous one's
-// retarded time, exactly as the listing; the chains are independent, so for
-// each station the chains still iterating are processed together, kLanes at
-// a time, grouped by their current harmonic count kk so that every chain
-// sums exactly its own kk harmonics (same kk sequence, same stopping rule as
-// the listing; only rounding differs). The series are in fixed axes
-// (Heron1FixedAxes, rotated in Phase I), and with the observer moving with
-// the hub
+// retarded time, exactly as the listing. The chains are independent, so
+// kLanes of them iterate in lock step, each lane with its own harmonic count
+// kk and its own stopping rule (the listing's; a lane that has stopped keeps
+// its values while the others go on), so every lane computes what the
+// listing computes for its chain; only rounding differs. The series are in
+// fixed axes (Heron1FixedAxes, rotated in Phase I), and with the observer
+// moving with the hub
 //   x_o(t) - y(t - tau) = (X_0 - X_H0 - V T/2) + V tau - X(psi),
 //   psi = psi_b + Omega t - Omega tau,
-// so each iteration is one sincos, the recurrence in k and one square root.
+// so each iteration is the recurrence in k and one square root. cos and sin
+// of psi are carried along the chain: each new tau turns psi by
+// -Omega (tau_new - tau), a small angle once the iteration has started,
+// whose sine and cosine are short polynomials; a lane whose turn is large
+// (the first steps) takes the full sincos instead.
+namespace {
+
+// The iteration's bookkeeping in doubles (small whole numbers, exact), so
+// the lanes' decisions are vector compares at every level, SSE2 included.
+struct Heron1Levels {
+  double count[5];  // harmonics admitted at each level of the change (1, 3, 10, 20, KX)
+  double kx;
+};
+
+// |delta| below which the turn's sine and cosine are the polynomials of
+// Turn(): their truncation, |delta|^7/5040 and |delta|^8/40320, is below
+// 2e-18 there.
+constexpr double kSmallTurn = 1e-2;
+
+// (c, s) turned by delta: c cos delta - s sin delta, s cos delta + c sin delta.
+inline void Turn(VecD delta, VecD& c, VecD& s) {
+  const VecD d2 = delta * delta;
+  const VecD sd = delta * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120)));
+  const VecD cd = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24 + d2 * (-1.0 / 720)));
+  const VecD cn = c * cd - s * sd;
+  s = s * cd + c * sd;
+  c = cn;
+}
+
+// Statements 210-260 for U vectors of chains at one station (P: its
+// position series): tau <- |x_o - y(t - tau)| / c with the lane's kk
+// harmonics, kk from 1, 3, 10, 20 as the change falls below 1e-3, 1e-4,
+// 5e-5, 1e-5 s, never more than KX, ending when the change is below 1e-5 s
+// with all KX harmonics, or after 51 steps (`failing` lanes).
+template <int U>
+inline void IterateStation(const double* P, const Heron1Levels& lv, const double* psic, double* tau,
+                           double* cpsi, double* spsi, double omega, double bx, double by,
+                           double bz, double Vx, double Vy, double Vz, double inv_c,
+                           VecMask* failing) {
+  VecD t0[U], c[U], s[U], kk[U], iter[U];
+  VecMask active[U];
+  for (int u = 0; u < U; ++u) {
+    t0[u] = Load(tau + u * kLanes);
+    c[u] = Load(cpsi + u * kLanes);
+    s[u] = Load(spsi + u * kLanes);
+    kk[u] = Splat(lv.count[0]);
+    iter[u] = Splat(1.0);
+    active[u] = t0[u] == t0[u] || t0[u] != t0[u];  // all lanes
+    failing[u] = active[u] != active[u];           // none
+  }
+  for (;;) {
+    // The most harmonics any running lane needs (0 once all have stopped)
+    // and the fewest: below kmin no lane needs the mask.
+    VecD most = active[0] ? kk[0] : 0.0, fewest = active[0] ? kk[0] : 1e9;
+    for (int u = 1; u < U; ++u) {
+      most = active[u] && kk[u] > most ? kk[u] : most;
+      fewest = active[u] && kk[u] < fewest ? kk[u] : fewest;
+    }
+    const int kmax = static_cast<int>(Highest(most));
+    if (kmax == 0) break;
+    const int kmin = static_cast<int>(Lowest(fewest));
+    // The series summed in order up to kmax for every lane; a lane with
+    // fewer harmonics takes the partial sum at its own kk (the same
+    // additions in the same order as summing only its kk terms).
+    VecD X[U], Y[U], Z[U], ck[U], sk[U], cp[U], sp[U], c2[U], Xs[U], Ys[U], Zs[U];
+    for (int u = 0; u < U; ++u) {
+      X[u] = Splat(P[0]);
+      Y[u] = Splat(P[1]);
+      Z[u] = Splat(P[2]);
+      Xs[u] = X[u];
+      Ys[u] = Y[u];
+      Zs[u] = Z[u];
+      ck[u] = c[u];
+      sk[u] = s[u];
+      cp[u] = Splat(1.0);
+      sp[u] = Splat(0.0);
+      c2[u] = c[u] + c[u];
+    }
+    // Harmonics k0 + 1 .. k1 added to every lane's sums.
+    auto harmonics = [&](int k0, int k1) {
+      for (int k = k0 + 1; k <= k1; ++k) {
+        const double* Pk = P + 6 * k;
+        for (int u = 0; u < U; ++u) {
+          X[u] += Pk[0] * ck[u] + Pk[3] * sk[u];
+          Y[u] += Pk[1] * ck[u] + Pk[4] * sk[u];
+          Z[u] += Pk[2] * ck[u] + Pk[5] * sk[u];
+          // cos and sin of (k + 1) psi by Chebyshev's recurrence
+          // f_{k+1} = 2 cos psi f_k - f_{k-1} (two operations fewer than the
+          // rotation; its rounding grows like k^2 ulp, 1e-13 at k = 20).
+          const VecD cn = c2[u] * ck[u] - cp[u], sn = c2[u] * sk[u] - sp[u];
+          cp[u] = ck[u];
+          sp[u] = sk[u];
+          ck[u] = cn;
+          sk[u] = sn;
+        }
+      }
+    };
+    if (kmin == kmax) {
+      harmonics(0, kmax);
+    } else {
+      // Up to each admitted count below kmax, then the lanes with that kk
+      // take their partial sums (a few branches per step, not one per k).
+      int done_k = 0;
+      for (int level = 0; level < 5; ++level) {
+        const int count = static_cast<int>(lv.count[level]);
+        if (count <= done_k || count >= kmax) continue;
+        harmonics(done_k, count);
+        done_k = count;
+        for (int u = 0; u < U; ++u) {
+          const VecMask here = kk[u] == lv.count[level];
+          Xs[u] = here ? X[u] : Xs[u];
+          Ys[u] = here ? Y[u] : Ys[u];
+          Zs[u] = here ? Z[u] : Zs[u];
+        }
+      }
+      harmonics(done_k, kmax);
+    }
+    if (kmin < kmax) {
+      for (int u = 0; u < U; ++u) {
+        const VecMask below = kk[u] < static_cast<double>(kmax);
+        X[u] = below ? Xs[u] : X[u];
+        Y[u] = below ? Ys[u] : Y[u];
+        Z[u] = below ? Zs[u] : Z[u];
+      }
+    }
+    for (int u = 0; u < U; ++u) {
+      const VecD dx = (bx + Vx * t0[u]) - X[u], dy = (by + Vy * t0[u]) - Y[u],
+                 dz = (bz + Vz * t0[u]) - Z[u];
+      const VecD t1 = Sqrt(dx * dx + dy * dy + dz * dz) * inv_c;
+      const VecD er = t1 - t0[u];
+      const VecD ae = er < 0.0 ? -er : er;
+      // The next kk by the listing's thresholds (a NaN change counts as
+      // converged there too: every compare is false).
+      const VecMask settled = ~(ae > 1e-5);
+      const VecMask over = iter[u] > 50.0;
+      const VecMask done = over | (settled & (kk[u] == lv.kx));
+      const VecD next_kk = ae > 1e-3 ? Splat(lv.count[0]) : ae > 1e-4 ? Splat(lv.count[1]) :
+                           ae > 5e-5 ? Splat(lv.count[2]) : ae > 1e-5 ? Splat(lv.count[3]) :
+                           Splat(lv.count[4]);
+      // psi turns by -Omega (t1 - t0).
+      const VecD delta = -omega * er;
+      VecD cn = c[u], sn = s[u];
+      Turn(delta, cn, sn);
+      const VecMask large = (delta > kSmallTurn) | (delta < -kSmallTurn) | (delta != delta);
+      if (Any(active[u] & large)) {
+        VecD sf, cf;
+        SinCosVec(Load(psic + u * kLanes) - omega * t1, sf, cf);
+        cn = large ? cf : cn;
+        sn = large ? sf : sn;
+      }
+      t0[u] = active[u] ? t1 : t0[u];
+      c[u] = active[u] ? cn : c[u];
+      s[u] = active[u] ? sn : s[u];
+      kk[u] = active[u] ? next_kk : kk[u];
+      failing[u] |= active[u] & over;
+      iter[u] += 1.0;
+      active[u] &= ~done;
+    }
+  }
+  for (int u = 0; u < U; ++u) {
+    Store(tau + u * kLanes, t0[u]);
+    Store(cpsi + u * kLanes, c[u]);
+    Store(spsi + u * kLanes, s[u]);
+  }
+}
+
+}  // namespace
+
 void Heron1History(const Heron1Inputs& in, double* history, double* min_doppler,
                    double* min_distance, int* failed_station) {
   constexpr int kChainBlock = 64;  // chains per block (stack arrays); a multiple of 8
+  constexpr int kUnroll = 2;       // vectors of chains in lock step (measured: BENCHMARKS.md)
   const int B = in.blades, samples = in.samples, chains = samples * B;
   const double omega = in.omega, dT = in.dT;
   const double inv_c = 1.0 / in.c0, inv_c2 = inv_c * inv_c, inv_4pi = 1.0 / (4.0 * kPi);
@@ -208,21 +386,12 @@ void Heron1History(const Heron1Inputs& in, double* history, double* min_doppler,
   const double Vx = in.V[0], Vy = in.V[1], Vz = in.V[2];
   const int KX = in.KX, KF = in.KF, KM = in.K;
   const int N = in.num_stations;
-  // The harmonic counts the listing admits, by level (change above 1e-3,
-  // 1e-4, 5e-5, 1e-5 s, or below), never more than KX; chains are grouped by
-  // their count (levels giving the same count share a group).
-  int level_count[5], level_group[5], group_count[5], num_groups = 0;
+  Heron1Levels lv;
   {
     const int wanted[5] = {1, 3, 10, 20, KX};
-    for (int lv = 0; lv < 5; ++lv) {
-      level_count[lv] = MinInt(wanted[lv], KX);
-      if (num_groups == 0 || level_count[lv] != group_count[num_groups - 1]) {
-        group_count[num_groups++] = level_count[lv];
-      }
-      level_group[lv] = num_groups - 1;
-    }
+    for (int l = 0; l < 5; ++l) lv.count[l] = MinInt(wanted[l], KX);
+    lv.kx = KX;
   }
-  const int kx_group = num_groups - 1;  // the group of KX harmonics
   for (int m = 0; m < samples; ++m) history[m] = 0.0;
   for (int n = 0; n < N; ++n) {
     min_doppler[n] = __builtin_inf();
@@ -230,57 +399,19 @@ void Heron1History(const Heron1Inputs& in, double* history, double* min_doppler,
   }
   *failed_station = -1;
 
-  alignas(64) double psic[kChainBlock], tau[kChainBlock], tau_new[kChainBlock], p[kChainBlock];
-  alignas(64) double p_station[kChainBlock];
-  int group[kChainBlock], iter[kChainBlock], failed[kChainBlock];
-  constexpr int kUnroll = 4;  // vectors of chains interleaved in the iteration
-  constexpr int kBucket = kChainBlock + kUnroll * kLanes;
-  int bucket[2][5][kBucket], bucket_size[2][5];
-
-  // One fixed-point step for U vectors of chains (lanes listed in `ids`), all
-  // with kq harmonics: tau_new <- |x_o - y(t - tau)| / c.
-  auto step = [&]<int U>(const double* P, const int* ids, int kq) {
-    VecD t0[U], c1[U], s1[U], ck[U], sk[U], X[U], Y[U], Z[U];
-    for (int u = 0; u < U; ++u) {
-      alignas(64) double tl[kLanes], pl[kLanes];
-      for (int l = 0; l < kLanes; ++l) {
-        tl[l] = tau[ids[u * kLanes + l]];
-        pl[l] = psic[ids[u * kLanes + l]];
-      }
-      t0[u] = Load(tl);
-      const VecD pc = Load(pl);
-      SinCosVec(pc - omega * t0[u], s1[u], c1[u]);
-      ck[u] = c1[u];
-      sk[u] = s1[u];
-      X[u] = Splat(P[0]);
-      Y[u] = Splat(P[1]);
-      Z[u] = Splat(P[2]);
-    }
-    for (int k = 1; k <= kq; ++k) {
-      const double* Pk = P + 6 * k;
-      for (int u = 0; u < U; ++u) {
-        X[u] += Pk[0] * ck[u] + Pk[3] * sk[u];
-        Y[u] += Pk[1] * ck[u] + Pk[4] * sk[u];
-        Z[u] += Pk[2] * ck[u] + Pk[5] * sk[u];
-        const VecD cn = ck[u] * c1[u] - sk[u] * s1[u];
-        sk[u] = sk[u] * c1[u] + ck[u] * s1[u];
-        ck[u] = cn;
-      }
-    }
-    for (int u = 0; u < U; ++u) {
-      const VecD dx = (bx + Vx * t0[u]) - X[u], dy = (by + Vy * t0[u]) - Y[u],
-                 dz = (bz + Vz * t0[u]) - Z[u];
-      const VecD t1 = Sqrt(dx * dx + dy * dy + dz * dz) * inv_c;
-      for (int l = 0; l < kLanes; ++l) tau_new[ids[u * kLanes + l]] = t1[l];
-    }
-  };
-
+  alignas(64) double psic[kChainBlock], tau[kChainBlock], cpsi[kChainBlock], spsi[kChainBlock];
+  alignas(64) double p[kChainBlock], p_station[kChainBlock];
+  int failed[kChainBlock];
+  int last_failed_chain = -1;  // m B + b
   for (int first = 0; first < chains; first += kChainBlock) {
     const int nc = MinInt(kChainBlock, chains - first);
     const int padded = (nc + kLanes - 1) / kLanes * kLanes;
     for (int i = 0; i < padded; ++i) {
-      const int c = first + MinInt(i, nc - 1);  // padding lanes repeat the last chain
-      const int m = c / B, b = c % B;
+      // Lanes in azimuth order, lane g = b (M / B) + m for sample m, blade b
+      // (neighbouring lanes see nearly the same geometry, so they tend to
+      // stop together); padding lanes repeat the last chain.
+      const int g = first + MinInt(i, nc - 1);
+      const int m = g % samples, b = g / samples;
       const double t = m * dT;
       const double psi_b = in.psi0 + 2.0 * kPi * b / B;  // item 17
       psic[i] = psi_b + omega * t;
@@ -288,66 +419,42 @@ void Heron1History(const Heron1Inputs& in, double* history, double* min_doppler,
       p[i] = 0.0;
       failed[i] = -1;
     }
+    for (int q = 0; q < padded; q += kLanes) {
+      VecD sv, cv;
+      SinCosVec(Load(psic + q) - omega * Load(tau + q), sv, cv);
+      Store(cpsi + q, cv);
+      Store(spsi + q, sv);
+    }
     for (int n = 0; n < N; ++n) {
       const double* P = in.position + static_cast<long>(n) * (KM + 1) * 6;
       const double* F = in.force + static_cast<long>(n) * (KM + 1) * 6;
-      // Report 3.2.2 and the listing (statements 210-260): tau <- |x_o - y(t - tau)| / c,
-      // with 1, 3, 10, 20 position harmonics admitted as the change falls
-      // below 1e-3, 1e-4, 5e-5, 1e-5 s, never more than KX, ending when the
-      // change is below 1e-5 s with all KX harmonics.
-      int cur = 0;
-      for (int g = 0; g < num_groups; ++g) bucket_size[cur][g] = 0;
-      for (int i = 0; i < nc; ++i) {
-        group[i] = level_group[0];
-        iter[i] = 1;
-        bucket[cur][group[i]][bucket_size[cur][group[i]]++] = i;
-      }
-      for (;;) {
-        int remaining = 0;
-        for (int g = 0; g < num_groups; ++g) {
-          int size = bucket_size[cur][g];
-          if (size == 0) continue;
-          remaining += size;
-          int* ids = bucket[cur][g];
-          // Whole vectors: the last chain repeated (it computes the same value again).
-          while (size % kLanes != 0) { ids[size] = ids[size - 1]; ++size; }
-          const int kq = group_count[g];
-          int q = 0;
-          for (; q + kUnroll * kLanes <= size; q += kUnroll * kLanes) step.template operator()<kUnroll>(P, ids + q, kq);
-          for (; q + 2 * kLanes <= size; q += 2 * kLanes) step.template operator()<2>(P, ids + q, kq);
-          for (; q < size; q += kLanes) step.template operator()<1>(P, ids + q, kq);
-        }
-        if (remaining == 0) break;
-        const int next = 1 - cur;
-        for (int g = 0; g < num_groups; ++g) bucket_size[next][g] = 0;
-        for (int g = 0; g < num_groups; ++g) {
-          const int* ids = bucket[cur][g];
-          for (int a = 0; a < bucket_size[cur][g]; ++a) {
-            const int i = ids[a];
-            const double er = __builtin_fabs(tau_new[i] - tau[i]);
-            tau[i] = tau_new[i];
-            // The level by the listing's thresholds (a NaN change counts as
-            // converged there too).
-            const int lv = !(er > 1e-3) + !(er > 1e-4) + !(er > 5e-5) + !(er > 1e-5);
-            const bool failing = iter[i] > 50;
-            const bool done = failing || (lv == 4 && g == kx_group);
-            failed[i] = failing ? n : failed[i];
-            group[i] = level_group[lv];
-            ++iter[i];
-            if (!done) bucket[next][group[i]][bucket_size[next][group[i]]++] = i;
+      int q = 0;
+      VecMask failing[kUnroll];
+      auto note_failures = [&](int q0, int vectors) {
+        for (int u = 0; u < vectors; ++u) {
+          if (!Any(failing[u])) continue;
+          for (int l = 0; l < kLanes; ++l) {
+            if (failing[u][l] != 0) failed[q0 + u * kLanes + l] = n;
           }
         }
-        cur = next;
+      };
+      for (; q + kUnroll * kLanes <= padded; q += kUnroll * kLanes) {
+        IterateStation<kUnroll>(P, lv, psic + q, tau + q, cpsi + q, spsi + q, omega, bx, by, bz, Vx,
+                                Vy, Vz, inv_c, failing);
+        note_failures(q, kUnroll);
       }
-      for (int i = nc; i < padded; ++i) tau[i] = tau[nc - 1];
+      for (; q < padded; q += kLanes) {
+        IterateStation<1>(P, lv, psic + q, tau + q, cpsi + q, spsi + q, omega, bx, by, bz, Vx, Vy, Vz,
+                          inv_c, failing);
+        note_failures(q, 1);
+      }
       // The source at the emission time from the truncated model (positions
       // with KX harmonics and two exact derivatives, forces with KF and one),
       // then eq. (1) + (2).
       VecD min_d = Splat(__builtin_inf()), min_r = min_d;
       for (int q = 0; q < padded; q += kLanes) {
         const VecD t1 = Load(tau + q);
-        VecD s1, c1;
-        SinCosVec(Load(psic + q) - omega * t1, s1, c1);
+        const VecD c1 = Load(cpsi + q), s1 = Load(spsi + q);
         VecD X = Splat(P[0]), Y = Splat(P[1]), Z = Splat(P[2]);
         VecD vX = Splat(0.0), vY = vX, vZ = vX, aX = vX, aY = vX, aZ = vX;
         VecD lX = Splat(F[0]), lY = Splat(F[1]), lZ = Splat(F[2]);
@@ -405,9 +512,14 @@ void Heron1History(const Heron1Inputs& in, double* history, double* min_doppler,
       if (station_r < min_distance[n]) min_distance[n] = station_r;
     }
     for (int i = 0; i < nc; ++i) {
-      history[(first + i) / B] += p[i];
+      // For each sample the blades arrive in order, as in the listing's sum.
+      const int g = first + i, m = g % samples, b = g / samples;
+      history[m] += p[i];
       // The listing's order (sample, blade, station): the last failure named.
-      if (failed[i] >= 0) *failed_station = failed[i];
+      if (failed[i] >= 0 && m * B + b >= last_failed_chain) {
+        last_failed_chain = m * B + b;
+        *failed_station = failed[i];
+      }
     }
   }
 }
