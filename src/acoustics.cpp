@@ -325,6 +325,8 @@ void Heron1Spectrum(const Rotor& rotor, const Heron1Coefficients& coefficients, 
     simd::Heron1Inputs in;
     in.position = fx.position.data();
     in.force = fx.force.data();
+    in.position_rate = fx.position_rate.data();
+    in.force_rate = fx.force_rate.data();
     in.num_stations = N;
     in.K = fx.K;
     in.KX = KX;

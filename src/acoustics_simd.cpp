@@ -380,7 +380,7 @@ void Heron1History(const Heron1Inputs& in, double* history, double* min_doppler,
   constexpr int kChainBlock = 64;  // chains per block (stack arrays); a multiple of 8
   constexpr int kUnroll = 2;       // vectors of chains in lock step (measured: BENCHMARKS.md)
   const int B = in.blades, samples = in.samples, chains = samples * B;
-  const double omega = in.omega, dT = in.dT;
+  const double omega = in.omega, omega2 = omega * omega, dT = in.dT;
   const double inv_c = 1.0 / in.c0, inv_c2 = inv_c * inv_c, inv_4pi = 1.0 / (4.0 * kPi);
   const double bx = in.b[0], by = in.b[1], bz = in.b[2];
   const double Vx = in.V[0], Vy = in.V[1], Vz = in.V[2];
@@ -428,6 +428,8 @@ void Heron1History(const Heron1Inputs& in, double* history, double* min_doppler,
     for (int n = 0; n < N; ++n) {
       const double* P = in.position + static_cast<long>(n) * (KM + 1) * 6;
       const double* F = in.force + static_cast<long>(n) * (KM + 1) * 6;
+      const double* Pr = in.position_rate + static_cast<long>(n) * (KM + 1) * 6;
+      const double* Fr = in.force_rate + static_cast<long>(n) * (KM + 1) * 6;
       int q = 0;
       VecMask failing[kUnroll];
       auto note_failures = [&](int q0, int vectors) {
@@ -459,32 +461,43 @@ void Heron1History(const Heron1Inputs& in, double* history, double* min_doppler,
         VecD vX = Splat(0.0), vY = vX, vZ = vX, aX = vX, aY = vX, aZ = vX;
         VecD lX = Splat(F[0]), lY = Splat(F[1]), lZ = Splat(F[2]);
         VecD dX = vX, dY = vX, dZ = vX;
-        VecD ck = c1, sk = s1;
+        // cos and sin of k psi by Chebyshev's recurrence, as in IterateStation.
+        VecD ck = c1, sk = s1, cp = Splat(1.0), sp = Splat(0.0);
+        const VecD c2 = c1 + c1;
         for (int k = 1; k <= KM; ++k) {
-          const double kw = k * omega, k2w2 = kw * kw;
           if (k <= KX) {
+            // Position, its psi rate and k^2 times it (the acceleration is
+            // -Omega^2 sum k^2 u_k).
             const double* Pk = P + 6 * k;
+            const double* Qk = Pr + 6 * k;
+            const double k2 = static_cast<double>(k) * k;
             const VecD ux = Pk[0] * ck + Pk[3] * sk, uy = Pk[1] * ck + Pk[4] * sk,
                        uz = Pk[2] * ck + Pk[5] * sk;
             X += ux; Y += uy; Z += uz;
-            aX -= k2w2 * ux; aY -= k2w2 * uy; aZ -= k2w2 * uz;
-            vX += kw * (Pk[3] * ck - Pk[0] * sk);
-            vY += kw * (Pk[4] * ck - Pk[1] * sk);
-            vZ += kw * (Pk[5] * ck - Pk[2] * sk);
+            aX += k2 * ux; aY += k2 * uy; aZ += k2 * uz;
+            vX += Qk[0] * ck + Qk[3] * sk;
+            vY += Qk[1] * ck + Qk[4] * sk;
+            vZ += Qk[2] * ck + Qk[5] * sk;
           }
           if (k <= KF) {
             const double* Fk = F + 6 * k;
+            const double* Gk = Fr + 6 * k;
             lX += Fk[0] * ck + Fk[3] * sk;
             lY += Fk[1] * ck + Fk[4] * sk;
             lZ += Fk[2] * ck + Fk[5] * sk;
-            dX += kw * (Fk[3] * ck - Fk[0] * sk);
-            dY += kw * (Fk[4] * ck - Fk[1] * sk);
-            dZ += kw * (Fk[5] * ck - Fk[2] * sk);
+            dX += Gk[0] * ck + Gk[3] * sk;
+            dY += Gk[1] * ck + Gk[4] * sk;
+            dZ += Gk[2] * ck + Gk[5] * sk;
           }
-          const VecD cn = ck * c1 - sk * s1;
-          sk = sk * c1 + ck * s1;
+          const VecD cn = c2 * ck - cp, sn = c2 * sk - sp;
+          cp = ck;
+          sp = sk;
           ck = cn;
+          sk = sn;
         }
+        vX *= omega; vY *= omega; vZ *= omega;
+        aX *= -omega2; aY *= -omega2; aZ *= -omega2;
+        dX *= omega; dY *= omega; dZ *= omega;
         vX += Vx; vY += Vy; vZ += Vz;
         const VecD rx = (bx + Vx * t1) - X, ry = (by + Vy * t1) - Y, rz = (bz + Vz * t1) - Z;
         const VecD r = Sqrt(rx * rx + ry * ry + rz * rz);

@@ -43,6 +43,8 @@ using SourceTimeFn = void (*)(const SourceTimeInputs& in, int K, double* acc_c, 
 struct Heron1Inputs {
   const double* position = nullptr;  // per station (K + 1) x 6 fixed-axis series (Heron1FixedAxes)
   const double* force = nullptr;
+  const double* position_rate = nullptr;  // d/dpsi of the series, the same layout
+  const double* force_rate = nullptr;
   int num_stations = 0, K = 0, KX = 0, KF = 0;
   int blades = 0, samples = 0;  // B, M / B
   double omega = 0.0, psi0 = 0.0, T = 0.0, dT = 0.0;  // rad/s, rad, s, s

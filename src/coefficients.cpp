@@ -98,6 +98,17 @@ Heron1Coefficients ComputeHeron1Coefficients(const Rotor& rotor, Geometry geomet
         }
       }
     }
+    f.position_rate.assign(size, 0.0);
+    f.force_rate.assign(size, 0.0);
+    for (std::size_t row = 0; row < size / 6; ++row) {
+      const double k = static_cast<double>(row % (f.K + 1));
+      for (int j = 0; j < 3; ++j) {
+        f.position_rate[row * 6 + j] = k * f.position[row * 6 + 3 + j];
+        f.position_rate[row * 6 + 3 + j] = -k * f.position[row * 6 + j];
+        f.force_rate[row * 6 + j] = k * f.force[row * 6 + 3 + j];
+        f.force_rate[row * 6 + 3 + j] = -k * f.force[row * 6 + j];
+      }
+    }
   }
   return out;
 }

@@ -27,6 +27,11 @@ struct Heron1FixedAxes {
   int K = 0;
   std::vector<double> position;  // source position relative to the hub, m
   std::vector<double> force;     // force on the air (minus the blade load), N
+  // d/dpsi of the two series, the same layout (k b_k, -k a_k for the cos and
+  // sin coefficients a_k, b_k): the kernel's velocities and force rates are
+  // Omega times these sums, without a multiplication by k in the loop.
+  std::vector<double> position_rate;  // m/rad
+  std::vector<double> force_rate;     // N/rad
 };
 
 struct Heron1Coefficients {
