@@ -28,8 +28,14 @@ def ms(b):
     return b["real_time"] * unit, b["cpu_time"] * unit
 
 
+def context(name):
+    path = os.path.join(res, name)
+    return json.load(open(path)).get("context", {}) if os.path.exists(path) else {}
+
+
 runs = {tag: {**load(f"kernel_{tag}.json"), **load(f"footprint_{tag}.json")}
         for tag in ("baseline", "native")}
+levels = {tag: context(f"kernel_{tag}.json").get("heron_simd", "?") for tag in runs}
 runs = {k: v for k, v in runs.items() if v}
 rows = []
 for tag, r in runs.items():
@@ -56,7 +62,7 @@ for tag, r in runs.items():
     h1, h2 = get(r, "BM_Footprint/mode:1/threads:1"), get(r, "BM_Footprint/mode:1/threads:2")
     hk, bk = get(r, "BM_Heron1Kernel"), get(r, "BM_Heron1Baseline")
     ev = get(r, "BM_SourceTimeKernel/K:10/N:512", "evals")
-    lines.append(f"- **{tag} build**:")
+    lines.append(f"- **{tag} build** (kernels: {levels.get(tag, '?')} level):")
     if e1 and e2:
         lines.append(f"  - 2 threads / 1 thread, exact mode (wall time): {e2 / e1:.2f} (target >= 1.9)")
     if h1 and h2:
@@ -82,6 +88,19 @@ for tag, r in runs.items():
             r[f"BM_SourceTimeKernel/K:{k0}/N:512"]["time_unit"]]
         lines.append(f"  - exact mode's cost per harmonic: {per_h:.3g} ns per evaluation per harmonic on top "
                      f"of {base:.3g} ns per evaluation at K = {k0} (fixed table, K = {k0}..{k1})")
+
+# The kernels at each instruction-set level (default build, HERON_SIMD=level).
+simd_rows = ["| level | exact kernel, evals/s/core (K = 10, N = 512) | heron1 kernel, us/observer | "
+             "1969 baseline, ms/observer | heron1 / baseline |", "|---|---|---|---|---|"]
+for level in ("sse2", "avx2", "avx512"):
+    r = load(f"kernel_simd_{level}.json")
+    if not r:
+        continue
+    ev = get(r, "BM_SourceTimeKernel/K:10/N:512", "evals")
+    hk, bk = r.get("BM_Heron1Kernel"), r.get("BM_Heron1Baseline")
+    h_us = ms(hk)[1] * 1e3 if hk else float("nan")
+    b_ms = ms(bk)[1] if bk else float("nan")
+    simd_rows.append(f"| {level} | {ev:.3g} | {h_us:.3g} | {b_ms:.3g} | {b_ms * 1e3 / h_us:.1f}x |")
 
 # Sweeps and the plot (baseline build).
 r = runs.get("baseline", next(iter(runs.values())))
@@ -127,8 +146,12 @@ build). Do not edit by hand: the numbers below are from one run.
 ## Method
 
 - Google Benchmark programs in `bench/` (built with `-DHERON_BUILD_BENCH=ON`,
-  Release, `-O3`; the "baseline" build is the x86-64 default (SSE2), the
-  "native" build adds `HERON_NATIVE=ON`, i.e. `-march=native`).
+  Release, `-O3`). The "baseline" build is the default build: x86-64 code,
+  with Phase II's kernels compiled for the sse2, avx2 and avx512 levels and
+  the best level the CPU has chosen at run time (bitwise identical results;
+  `HERON_SIMD` forces a level, as the per-level table does). The "native"
+  build adds `HERON_NATIVE=ON` (`-march=native`, one "native" kernel level
+  with FMA contraction: fastest here, last bits differ).
 - `BM_SourceTimeKernel/K/N`: exact mode's kernel (SourceTimeSpectrum) on the
   H-34 table (7 stations, N samples per revolution) at the observers of the
   100 x 100 grid in turn, one thread. One evaluation = one blade station
@@ -149,8 +172,9 @@ build). Do not edit by hand: the numbers below are from one run.
   rows), harmonics K = 1..40, stations 1..28, blades 2..8 (thrust per blade
   scaled by 4 / B; heron1 M = 9 B), the last three on a 20 x 20 grid at 100 ft.
 - Peak memory: `bench/memory_probe 1000 1000 exact` (VmHWM and ru_maxrss of the
-  process) -- what EvaluateFootprint holds now, i.e. the whole result in
-  memory (no streaming output yet).
+  process) -- what the library call EvaluateFootprint holds, i.e. the whole
+  result in memory (`heron run` streams blocks of 32,768 observers instead;
+  its peak is in the hand-measured section below).
 - The machine is shared: other work may run at the same time, so wall times
   (and the thread ratios) are noisier than CPU times. The load average is
   printed below.
@@ -169,6 +193,10 @@ build). Do not edit by hand: the numbers below are from one run.
 
 {chr(10).join(lines)}
 
+## The kernels at each instruction-set level (baseline build, one thread)
+
+{chr(10).join(simd_rows)}
+
 ## How the cost grows (baseline build, one thread)
 
 {chr(10).join(sweep_lines)}
@@ -186,14 +214,15 @@ Wall-time thread ratios are only meaningful when the load average above is
 below 2 (the machine is shared); the CPU ms column of a threaded run is the
 main thread's only.
 
-heron1 mode's kernel (src/acoustics.cpp, Heron1PeriodicHistory): the
-M / B x B (sample, blade) retarded-time chains of an observer are iterated
-together, kLanes at a time (2 at the SSE2 baseline, 8 with AVX-512), grouped
-by their current harmonic count so that each follows the listing's
-iteration exactly (same kk sequence and stopping rule); the series are
-rotated into fixed axes once in Phase I (Heron1FixedAxes). Phase II tasks
-take 8 observers (grain; HERON_GRAIN overrides it for measuring), with
-per-thread scratch.
+heron1 mode's kernel (src/acoustics_simd.cpp, Heron1History): the
+M / B x B (sample, blade) retarded-time chains of an observer iterate in
+lock step, one chain per lane (2 lanes at sse2, 4 at avx2, 8 at avx512),
+two vectors at a time, each lane with its own harmonic count and stopping
+rule (the listing's), in azimuth order; cos and sin of the azimuth are
+carried along the chain and turned by small-angle polynomials; the series
+are rotated into fixed axes, with their azimuth rates, once in Phase I
+(Heron1FixedAxes). Phase II tasks take 8 observers (grain; HERON_GRAIN
+overrides it for measuring), with per-thread scratch.
 
 ![scaling](bench/scaling.png)
 

@@ -2,7 +2,7 @@
 # Builds the benchmarks (Release, HERON_BUILD_BENCH=ON), runs them, prints one
 # table and rewrites BENCHMARKS.md (method, machine, table, ratios from this
 # one run, cost growth sweeps, bench/scaling.png).
-#   bash bench/run.sh            # x86-64 baseline build in build-bench/
+#   bash bench/run.sh            # the default build in build-bench/ (+ each SIMD level)
 #   bash bench/run.sh --native   # also a -march=native build in build-native/
 #   QUICK=1 bash bench/run.sh    # shorter runs, no 1000 x 1000 memory probe
 set -euo pipefail
@@ -27,6 +27,14 @@ run() {  # run DIR TAG
 
 build build-bench OFF
 run build-bench baseline
+# The kernels at each instruction-set level this CPU has (same build).
+rm -f "$out"/kernel_simd_*.json
+for level in sse2 avx2 avx512; do
+  HERON_SIMD=$level build-bench/bench/kernel_bench --benchmark_min_time="$min_time" \
+      --benchmark_filter='BM_SourceTimeKernel/K:10/N:512$|BM_Heron1' \
+      --benchmark_out="$out/kernel_simd_$level.json" --benchmark_out_format=json >/dev/null 2>&1 ||
+    echo "bench/run.sh: level $level not supported here, skipped" >&2
+done
 if [ "$native" = 1 ]; then build build-native ON; run build-native native; fi
 if [ "${QUICK:-0}" != 1 ]; then
   build-bench/bench/memory_probe 1000 1000 exact > "$out/memory.txt"

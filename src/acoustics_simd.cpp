@@ -54,14 +54,20 @@ inline VecD Min(VecD a, VecD b) { return a < b ? a : b; }
 // Horizontal reductions in log2(kLanes) shuffle steps: lane l meets lane
 // l ^ h for h = kLanes / 2, ..., 1 (min and max are exact, so the order is
 // immaterial).
+// The partner masks are literals: built in a loop, they cost as much as the
+// reduction (measured).
 template <typename V, typename F>
 inline V Butterfly(V v, F combine) {
-  for (int h = kLanes / 2; h >= 1; h /= 2) {
-    VecMask partner;
-    for (int l = 0; l < kLanes; ++l) partner[l] = l ^ h;
-    v = combine(v, __builtin_shuffle(v, partner));
-  }
-  return v;
+#if defined(__AVX512F__)
+  v = combine(v, __builtin_shuffle(v, VecMask{4, 5, 6, 7, 0, 1, 2, 3}));
+  v = combine(v, __builtin_shuffle(v, VecMask{2, 3, 0, 1, 6, 7, 4, 5}));
+  return combine(v, __builtin_shuffle(v, VecMask{1, 0, 3, 2, 5, 4, 7, 6}));
+#elif defined(__AVX2__)
+  v = combine(v, __builtin_shuffle(v, VecMask{2, 3, 0, 1}));
+  return combine(v, __builtin_shuffle(v, VecMask{1, 0, 3, 2}));
+#else
+  return combine(v, __builtin_shuffle(v, VecMask{1, 0}));
+#endif
 }
 inline double Lowest(VecD v) { return Butterfly(v, [](VecD a, VecD b) { return a < b ? a : b; })[0]; }
 inline double Highest(VecD v) { return Butterfly(v, [](VecD a, VecD b) { return a > b ? a : b; })[0]; }
