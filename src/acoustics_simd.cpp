@@ -87,7 +87,10 @@ constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds t
 // in double arithmetic (q = n - 4 round(n / 4) in {-2, ..., 2}), so no 64-bit
 // integer lane operation is needed and it vectorises at SSE2 too.
 inline void SinCosVec(VecD x, VecD& s, VecD& c) {
-  const VecD n = (x * kTwoOverPi + kRound) - kRound;
+  // y = n + 1.5 * 2^52 holds n in its low mantissa bits: bit 0 says whether
+  // sin and cos swap, bits 0 and 1 give their signs (quadrant n mod 4).
+  const VecD y = x * kTwoOverPi + kRound;
+  const VecD n = y - kRound;
   const VecD r = ((x - n * kPio2a) - n * kPio2b) - n * kPio2c;
   const VecD r2 = r * r;
   const VecD sp = r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
@@ -96,11 +99,15 @@ inline void SinCosVec(VecD x, VecD& s, VecD& c) {
   const VecD cp = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
                   r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200.0 +
                   r2 * (1.0 / 20922789888000.0))))))));
-  const VecD q = n - 4.0 * ((n * 0.25 + kRound) - kRound);
-  const VecMask swap = q * q == 1.0;  // q = 1 or 3 (mod 4)
-  const VecD sv = swap ? cp : sp, cv = swap ? sp : cp;
-  s = ((q > 1.5) | (q < -0.5)) ? -sv : sv;  // q = 2 or 3 (mod 4)
-  c = ((q > 0.5) | (q < -1.5)) ? -cv : cv;  // q = 1 or 2 (mod 4)
+  const VecMask bits = (VecMask)y;
+  const VecMask swap = -(bits & 1);                // q = 1 or 3 (mod 4): all ones
+  const VecMask sin_sign = (bits & 2) << 62;       // q = 2 or 3
+  const VecMask cos_sign = ((bits + 1) & 2) << 62;  // q = 1 or 2
+  const VecMask sv = (VecMask)sp, cv = (VecMask)cp;
+  const VecMask sw = (sv & ~swap) | (cv & swap), cw = (cv & ~swap) | (sv & swap);
+  const VecMask sr = sw ^ sin_sign, cr = cw ^ cos_sign;
+  s = (VecD)sr;
+  c = (VecD)cr;
 }
 
 }  // namespace
