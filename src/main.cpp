@@ -7,9 +7,11 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include <hdf5.h>
@@ -20,6 +22,7 @@
 #include <memory>
 #include <vector>
 
+#include "heron/acoustics.hpp"
 #include "heron/config_reader.hpp"
 #include "heron/export.hpp"
 #include "heron/export_cli.hpp"
@@ -46,6 +49,7 @@ struct RunArguments {
   bool report = false;
   bool quiet = false;
   heron::RunOptions options;
+  std::string schedule = "dynamic";  // MPI builds: how observer tasks go to the ranks
 };
 
 void AddRunOptions(CLI::App& run, RunArguments& args) {
@@ -72,6 +76,11 @@ void AddRunOptions(CLI::App& run, RunArguments& args) {
   run.add_flag("--report", args.report,
                "print the report (in the style of the 1969 print) on stdout");
   run.add_flag("-q,--quiet", args.quiet, "no progress bar");
+#ifdef HERON_WITH_MPI  // --- MPI (issue 6) ---
+  run.add_option("--schedule", args.schedule,
+                 "under mpirun: dynamic (default: a work queue) or static (blocks dealt round-robin)")
+      ->check(CLI::IsMember({"dynamic", "static"}));
+#endif  // --- end MPI ---
 }
 
 // Rules that involve more than one option; thrown as CLI11 errors so they
@@ -222,10 +231,12 @@ int Run(RunArguments& args, const std::string& history) {
   if (options.mode == heron::Mode::kExact) harmonics = options.harmonics;
   std::fprintf(stderr,
                "heron: %zu observers in %zu set(s), %zu rotors, %zu groups, mode %s%s, "
-               "%s harmonics, %d threads, evaluation %.3f s, total %.3f s, %.0f observers/s\n",
+               "%s harmonics, %d threads (%s kernels), evaluation %.3f s, total %.3f s, "
+               "%.0f observers/s\n",
                total, sets.size(), rotor_case.rotors.size(), groups, heron::ToString(options.mode),
                options.as_printed ? " (AS PRINTED)" : "",
                harmonics > 0 ? std::to_string(harmonics).c_str() : "KMAX", threads.threads(),
+               heron::ActiveSimdLevel().c_str(),
                evaluation_s, total_s, evaluation_s > 0 ? total / evaluation_s : 0.0);
   if (!convergence.criterion.empty()) {
     std::cerr << "heron: convergence: " << convergence.criterion << "\n";
@@ -263,7 +274,28 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     if (*run) CheckRunArguments(args);
   } catch (const CLI::ParseError& e) {
+#ifdef HERON_WITH_MPI  // --- MPI: every rank parsed the same arguments; rank 0 alone prints ---
+    if (mpi_session.rank() != 0) {
+      std::ostringstream discarded;
+      return app.exit(e, discarded, discarded);
+    }
+#endif  // --- end MPI ---
     return app.exit(e);
+  }
+
+  // HERON_SIMD picks the kernels' instruction-set level (README,
+  // "Performance"); unset, the best this CPU has. Every level gives the
+  // same bits, so this changes the speed only.
+  if (const char* level = std::getenv("HERON_SIMD"); level != nullptr) {
+    try {
+      heron::UseSimdLevel(level);
+    } catch (const std::invalid_argument& e) {
+#ifdef HERON_WITH_MPI
+      if (mpi_session.rank() != 0) return 2;
+#endif
+      std::cerr << "heron: error: environment variable HERON_SIMD: " << e.what() << "\n";
+      return 2;
+    }
   }
 
   try {
@@ -278,7 +310,9 @@ int main(int argc, char** argv) {
 #ifdef HERON_WITH_MPI
     if (mpi_session.size() > 1) {
       return heron::mpi::RunDistributed({args.case_path, args.hdf5_path, args.csv_path, args.report,
-                                         args.options, HistoryLine(argc, argv)});
+                                         args.options, HistoryLine(argc, argv),
+                                         args.schedule == "static" ? heron::mpi::Schedule::kStatic
+                                                                   : heron::mpi::Schedule::kDynamic});
     }
 #endif
     // --- end MPI and sweeps ---

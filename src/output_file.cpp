@@ -30,6 +30,11 @@ enum SlotState : int { kFree = 0, kClaimed = 1, kLive = 2, kCleaning = 3 };
 struct Slot {
   std::atomic<int> state{kFree};
   const char* path = nullptr;  // valid while state is kLive or kCleaning
+  // A scratch directory (ScratchDirectory) rather than a file: the handler
+  // unlinks <path>/<i><suffix> for i < files, then removes the directory.
+  bool directory = false;
+  unsigned long files = 0;
+  const char* suffix = nullptr;
 };
 
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
@@ -46,11 +51,14 @@ std::atomic<unsigned long> g_sequence{0};  // the <n> of <target>.tmp.<pid>.<n>
   for (;;) ::pause();
 }
 
-int Register(const char* path) {
+int Register(const char* path, bool directory = false, unsigned long files = 0, const char* suffix = nullptr) {
   for (int i = 0; i < kSlots; ++i) {
     int expected = kFree;
     if (g_slots[i].state.compare_exchange_strong(expected, kClaimed)) {
       g_slots[i].path = path;
+      g_slots[i].directory = directory;
+      g_slots[i].files = files;
+      g_slots[i].suffix = suffix;
       g_slots[i].state.store(kLive);
       return i;
     }
@@ -86,16 +94,58 @@ void WriteAll(const char* text, std::size_t size) {
   }
 }
 
+// <directory>/<i><suffix> into `out` (PATH_MAX bytes), without allocating;
+// false when it does not fit.
+bool NumberedPath(char* out, std::size_t size, const char* directory, unsigned long i, const char* suffix) {
+  std::size_t n = 0;
+  const auto put = [&](const char* s) {
+    while (*s != '\0') {
+      if (n + 1 >= size) return false;
+      out[n++] = *s++;
+    }
+    return true;
+  };
+  char digits[24];
+  int d = 0;
+  do {
+    digits[d++] = static_cast<char>('0' + i % 10);
+    i /= 10;
+  } while (i > 0);
+  if (!put(directory) || !put("/")) return false;
+  while (d > 0) {
+    if (n + 1 >= size) return false;
+    out[n++] = digits[--d];
+  }
+  if (!put(suffix)) return false;
+  out[n] = '\0';
+  return true;
+}
+
 extern "C" void CleanupAndExit(int sig) {
   g_exiting.store(1);
   int removed = 0;
-  for (Slot& slot : g_slots) {
-    int expected = kLive;
-    if (slot.state.compare_exchange_strong(expected, kCleaning)) {
-      if (::unlink(slot.path) == 0) ++removed;
+  // Files first (a scratch directory's temporary files among them), then
+  // the scratch directories: their numbered files, then the directory,
+  // which rmdir removes only once it is empty (under MPI every rank's
+  // handler tries; the last to finish succeeds).
+  for (const bool directories : {false, true}) {
+    for (Slot& slot : g_slots) {
+      if (slot.state.load() != kLive || slot.directory != directories) continue;
+      int expected = kLive;
+      if (!slot.state.compare_exchange_strong(expected, kCleaning)) continue;
+      if (!directories) {
+        if (::unlink(slot.path) == 0) ++removed;
+        continue;
+      }
+      char path[4096];
+      for (unsigned long i = 0; i < slot.files; ++i) {
+        if (NumberedPath(path, sizeof path, slot.path, i, slot.suffix) && ::unlink(path) == 0) ++removed;
+      }
+      if (::rmdir(slot.path) == 0) ++removed;
     }
   }
-  // "heron: interrupted by signal NN; removed N temporary file(s)\n",
+  // "heron: interrupted by signal NN; removed N temporary output file(s) or
+  // directories\n",
   // formatted without stdio.
   char line[96];
   std::size_t n = 0;
@@ -115,7 +165,7 @@ extern "C" void CleanupAndExit(int sig) {
   put_int(sig);
   put("; removed ");
   put_int(removed);
-  put(" temporary output file(s)\n");
+  put(" temporary output file(s) or directories\n");
   WriteAll(line, n);
   ::_exit(128 + sig);
 }
@@ -180,6 +230,37 @@ void AtomicOutputFile::Commit() {
     ::fsync(dir);
     ::close(dir);
   }
+}
+
+ScratchDirectory::ScratchDirectory(std::string target, std::string path, std::size_t files, std::string suffix,
+                                   bool create)
+    : path_(std::move(path)), suffix_(std::move(suffix)), files_(files), owner_(create) {
+  // Registered before it exists, as for AtomicOutputFile.
+  slot_ = Register(path_.c_str(), true, files_, suffix_.c_str());
+  if (slot_ < 0) {
+    throw std::runtime_error("cannot write " + target + ": too many output files open at once");
+  }
+  if (create && ::mkdir(path_.c_str(), 0777) != 0) {
+    const int error = errno;
+    Unregister(slot_);
+    slot_ = -1;
+    owner_ = false;
+    throw std::runtime_error("cannot write " + target + ": cannot create " + path_ + ": " + ErrnoText(error));
+  }
+  if (g_exiting.load() != 0) {
+    if (create) ::rmdir(path_.c_str());
+    WaitForExit();
+  }
+}
+
+std::string ScratchDirectory::File(std::size_t i) const { return path_ + "/" + std::to_string(i) + suffix_; }
+
+ScratchDirectory::~ScratchDirectory() {
+  if (owner_) {
+    for (std::size_t i = 0; i < files_; ++i) ::unlink(File(i).c_str());
+    ::rmdir(path_.c_str());
+  }
+  Unregister(slot_);
 }
 
 void InstallSignalCleanup() {

@@ -297,6 +297,10 @@ int RunSweep(SweepArguments& args, const std::string& history) {
 
   std::vector<SweepCase> cases;
   std::string work;  // temporary directory beside the output, for the cases' files
+  // The directory and its files <i>.h5 are removed on every exit path, and
+  // by the signal handler on SIGINT/SIGTERM/SIGHUP (on every rank that
+  // registered it), so an interrupted sweep leaves nothing beside OUT.h5.
+  std::unique_ptr<ScratchDirectory> scratch;
   Failure failure = CaptureFailure([&] {
     cases = ReadSweepList(args.list_path);
     if (rank == 0) {
@@ -304,13 +308,11 @@ int RunSweep(SweepArguments& args, const std::string& history) {
       work = ((dir.empty() ? fs::path(".") : dir) /
               (fs::path(args.hdf5_path).filename().string() + ".sweep." + std::to_string(::getpid())))
                  .string();
-      std::error_code ec;
-      if (!fs::create_directory(work, ec))
-        throw std::runtime_error("cannot write " + args.hdf5_path + ": cannot create " + work + ": " + ec.message());
+      scratch = std::make_unique<ScratchDirectory>(args.hdf5_path, work, cases.size(), ".h5", true);
     }
   });
   if (const Failure f = agree(failure); f.code != 0) {
-    if (rank == 0 && !work.empty()) fs::remove_all(work);
+    scratch.reset();
     return fail(f);
   }
 #ifdef HERON_WITH_MPI
@@ -318,15 +320,19 @@ int RunSweep(SweepArguments& args, const std::string& history) {
   MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
   work.resize(static_cast<std::size_t>(length));
   MPI_Bcast(work.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+  failure = CaptureFailure([&] {
+    if (rank != 0) scratch = std::make_unique<ScratchDirectory>(args.hdf5_path, work, cases.size(), ".h5", false);
+  });
+  if (const Failure f = agree(failure); f.code != 0) {
+    scratch.reset();
+    return fail(f);
+  }
 #endif
   std::vector<std::string> files;
-  for (std::size_t i = 0; i < cases.size(); ++i) files.push_back(work + "/" + std::to_string(i) + ".h5");
-  auto cleanup = [&] {
-    if (rank == 0) {
-      std::error_code ec;
-      fs::remove_all(work, ec);
-    }
-  };
+  for (std::size_t i = 0; i < cases.size(); ++i) files.push_back(scratch->File(i));
+  // Rank 0 owns the directory: resetting it removes the files and the
+  // directory there; elsewhere it only leaves the signal-cleanup table.
+  auto cleanup = [&] { scratch.reset(); };
 
   const ThreadScope threads(args.options.threads);
   std::size_t observers = 0;

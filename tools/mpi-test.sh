@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The MPI variant (issue 6): installs OpenMPI and parallel HDF5 if missing,
 # builds build-mpi with -DHERON_MPI=ON and runs tests/mpi/run.sh (mpirun -np 2
-# on a small grid, the H-34 footprint and sweeps, compared value for value
-# with the serial build's files; the failure paths).
+# on a small grid, the H-34 footprint, the near/far strips with both
+# schedules and sweeps, compared value for value with the serial build's
+# files; --csv/--report byte for byte; the failure paths, a command-line
+# error, a sweep killed by SIGTERM).
 #
 # Run it AFTER tools/test.sh: it uses the serial build/heron as the reference
 # and never configures or builds build/ (when build/heron is missing or

@@ -6,15 +6,39 @@
 // Phase I is computed on every rank: every rank reads and validates the same
 // case file and runs the same deterministic code on the same inputs, so the
 // tables are bitwise identical without any communication (broadcasting them
-// would cost more than recomputing: Phase I is milliseconds). Observer blocks
-// of each set (whole grid rows, at most 32,768 observers as in the serial
-// run, but small enough for at least 4 blocks per rank so that ranks finish
-// together; values do not depend on the blocking) are dealt out round-robin: in round r rank i evaluates block
-// r * P + i; then every rank writes its block (or an empty selection) in one
-// collective write per dataset. After every round the ranks agree on an error
-// flag (MPI_Allreduce) before any collective HDF5 call, so a failure on one
-// rank stops all of them with one message (printed by rank 0) and the same
-// exit status; no output file is left.
+// would cost more than recomputing: Phase I is milliseconds).
+//
+// Each observer set is cut into the serial run's blocks (whole grid rows, at
+// most 32,768 observers: the "epochs" below), and each epoch into tasks of
+// whole rows. Two schedules hand the tasks to the ranks (`--schedule`):
+//   dynamic (default): a work queue. Rank 0 exposes one 64-bit counter in an
+//     MPI-3 window (MPI_Win_allocate, passive target, MPI_Win_lock_all); a
+//     rank that is free takes the next task with MPI_Fetch_and_op (+1), so
+//     ranks that draw cheap observers take more of them. About 16 tasks per
+//     rank per epoch.
+//   static: the epoch's rows in kBlocksPerRank (4) blocks per rank, block b
+//     to rank b mod P (the distribution before the work queue).
+// Each rank keeps its results of the epoch; at the epoch's end the ranks
+// agree on an error flag (MPI_Allreduce), exchange the results
+// (MPI_Alltoallv) so that rank r holds the epoch's rows [R r / P,
+// R (r + 1) / P), and write them collectively, one WriteBlock per rank and
+// epoch (an empty one for a rank with no rows). Parallel HDF5 writes
+// deflate-compressed (filtered) datasets only collectively, so independent
+// writes are not an option, and writing each small task by itself would
+// rewrite the same compressed chunks once per task. Values do not depend on
+// which rank computed a task: the file is the same for either schedule and
+// any number of ranks.
+//
+// --csv and --report: at each epoch's end the tasks' results are gathered to
+// rank 0 (MPI_Gatherv), which assembles the serial run's block and writes its
+// CSV rows, so the CSV is byte for byte the serial one; memory stays bounded
+// by one epoch. The report (the plain observer list) is printed by rank 0.
+//
+// A failure on any rank (bad input, an observer outside the model, an
+// unwritable CSV) is agreed on before the next collective call and stops
+// every rank with one message (printed by rank 0: the failure of the
+// earliest task, as a serial run would report it) and the same exit status;
+// no output file is left.
 #pragma once
 
 #include <string>
@@ -43,6 +67,10 @@ class Session {
   int size_ = 1;
 };
 
+// How observer tasks are handed to the ranks (see above).
+enum class Schedule { kDynamic, kStatic };
+const char* ToString(Schedule schedule);
+
 struct RunRequest {
   std::string case_path;
   std::string hdf5_path;
@@ -50,6 +78,7 @@ struct RunRequest {
   bool report = false;
   RunOptions options;
   std::string history;
+  Schedule schedule = Schedule::kDynamic;
 };
 
 // `heron run` on every rank of MPI_COMM_WORLD (collective). Prints errors and

@@ -10,10 +10,12 @@
 //
 // Live temporary files are kept in a fixed, process-wide table that an
 // async-signal-safe handler can walk: after InstallSignalCleanup(), SIGINT,
-// SIGTERM or SIGHUP unlinks every live temporary file, prints one line on
+// SIGTERM or SIGHUP unlinks every live temporary file (and the files of
+// every live ScratchDirectory, then the directory), prints one line on
 // stderr and ends the process with _exit(128 + signal).
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace heron {
@@ -48,6 +50,37 @@ class AtomicOutputFile {
   std::string temp_;
   int slot_ = -1;  // index in the signal-cleanup table
   bool committed_ = false;
+};
+
+// A scratch directory for intermediate files that are merged into a target
+// and then deleted (heron sweep's per-case files <path>/<i><suffix>, i <
+// files). While it lives, SIGINT/SIGTERM/SIGHUP (after InstallSignalCleanup)
+// unlink those files, after the process's own live temporary files, and then
+// remove the directory if it is empty. Several processes (MPI ranks) may
+// register the same directory: each one's handler removes what it can and
+// the last to finish removes the directory.
+class ScratchDirectory {
+ public:
+  // create: make the directory (mode 0777 & ~umask; it must not exist) and
+  // own it: the destructor then removes the numbered files and the
+  // directory. Throws std::runtime_error "cannot write <target>: cannot
+  // create <path>: <strerror>"; nothing is left behind then. Without
+  // create: only registers a directory another process made.
+  ScratchDirectory(std::string target, std::string path, std::size_t files, std::string suffix, bool create);
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+  ~ScratchDirectory();
+
+  const std::string& path() const { return path_; }
+  // <path>/<i><suffix>
+  std::string File(std::size_t i) const;
+
+ private:
+  std::string path_;
+  std::string suffix_;
+  std::size_t files_ = 0;
+  bool owner_ = false;
+  int slot_ = -1;
 };
 
 // Installs the SIGINT/SIGTERM/SIGHUP handler that removes every live

@@ -11,7 +11,10 @@
 // the ranks (case i to rank i mod P), each rank writing its cases to
 // temporary files beside OUT.h5 (a directory every rank can reach); rank 0
 // then copies them into OUT.h5 in list order. Results are value for value
-// those of `heron run` on each case.
+// those of `heron run` on each case. The temporary files live in a scratch
+// directory OUT.h5.sweep.<pid> (heron::ScratchDirectory) that every exit
+// path removes, and so does the signal handler on SIGINT/SIGTERM/SIGHUP (on
+// every rank), so an interrupted sweep leaves nothing beside OUT.h5.
 #pragma once
 
 #include <CLI/CLI.hpp>

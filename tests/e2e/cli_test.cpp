@@ -216,3 +216,34 @@ INSTANTIATE_TEST_SUITE_P(DataBad, BadInput, ::testing::ValuesIn(BadInputs()), Te
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BadInput);
 
 }  // namespace
+
+namespace heron_simd_cli {
+
+// HERON_SIMD picks the kernels' instruction-set level; every level must
+// write the same file, and a wrong value is refused before anything runs.
+TEST_F(Cli, SimdLevelFromTheEnvironmentChangesNoResult) {
+  const Result best = Heron("run " + kH151 + " --csv best.csv");
+  ASSERT_EQ(best.exit_code, 0) << best.err;
+  const std::string level_run = "cd " + Quote(work()) + " && HERON_SIMD=sse2 " + Quote(HERON_EXECUTABLE) +
+                                " run " + kH151 + " --csv sse2.csv 2>" + Quote(base_ / "simd.err");
+  ASSERT_EQ(std::system(level_run.c_str()), 0) << ReadFile(base_ / "simd.err");
+  EXPECT_NE(ReadFile(base_ / "simd.err").find("(sse2 kernels)"), std::string::npos)
+      << "the summary line must name the level used: " << ReadFile(base_ / "simd.err");
+  EXPECT_EQ(ReadFile(work() / "sse2.csv"), ReadFile(work() / "best.csv"))
+      << "the sse2 level and the best level must write the same bytes";
+}
+
+TEST_F(Cli, UnknownSimdLevelIsRefusedNamingTheVariable) {
+  const std::string command = "cd " + Quote(work()) + " && HERON_SIMD=avx9000 " + Quote(HERON_EXECUTABLE) +
+                              " run " + kH151 + " --csv out.csv 2>" + Quote(base_ / "simd.err");
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string err = ReadFile(base_ / "simd.err");
+  EXPECT_NE(err.find("HERON_SIMD"), std::string::npos) << err;
+  EXPECT_NE(err.find("avx9000"), std::string::npos) << err;
+  EXPECT_NE(err.find("sse2"), std::string::npos) << "the message must list the levels: " << err;
+  EXPECT_TRUE(WorkFiles().empty()) << "nothing may be written";
+}
+
+}  // namespace heron_simd_cli

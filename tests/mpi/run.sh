@@ -7,9 +7,18 @@
 # 2. the same on the H-34 footprint (40,763 observers, several blocks per rank).
 # 3. heron sweep (text list and TOML list) serially and with -np 2: each case
 #    group identical to `heron run` of that case.
+#    The near/far strips (tests/mpi/near-far.toml, heron1 mode: observers of
+#    unequal cost) with --schedule static and dynamic: identical to serial.
 # 4. failure paths: a bad case (every rank fails alike) and a run-time error
 #    in a block only rank 1 evaluates: non-zero exit, exactly one message, no
 #    output file, no temporary file, no hang (timeout).
+# 5. --csv and --report under np 2 (both schedules): byte-identical to the
+#    serial run (cmp); an unwritable CSV path: the serial run's exit status,
+#    one message, nothing left.
+# 6. A command-line error under np 2: printed once, the same exit status on
+#    every rank.
+# 7. SIGTERM during `heron sweep` (serial, and mpirun -np 2): no temporary
+#    file or directory is left beside the target, which keeps its old bytes.
 set -euo pipefail
 serial=$(realpath "$1"); mpi=$(realpath "$2"); work=$3
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -53,6 +62,19 @@ label="np 2 small grid identical to serial"; check same_file small-serial.h5 sma
 mpirun2 "$mpi" run "$root/configs/h34-footprint.toml" -o fp-mpi.h5 --threads 1 2> fp-mpi.log
 label="np 2 H-34 footprint identical to serial"; check same_file fp-serial.h5 fp-mpi.h5
 label="np 2 shares the observers out"; check grep -q "observers per rank [1-9]" fp-mpi.log
+mpirun2 "$mpi" run "$root/configs/h34-footprint.toml" -o fp-static.h5 --threads 1 --schedule static 2> fp-static.log
+label="np 2 H-34 footprint, --schedule static, identical to serial"; check same_file fp-serial.h5 fp-static.h5
+label="np 2 --schedule static is reported"; check grep -q "schedule static" fp-static.log
+label="np 2 default schedule is dynamic"; check grep -q "schedule dynamic" fp-mpi.log
+
+# 2b. Observers of unequal cost (heron1 mode: the near ones need the limit
+#     scan), both schedules.
+"$serial" run "$here/near-far.toml" -o nf-serial.h5 -q --threads 2 --mode heron1
+for schedule in static dynamic; do
+  mpirun2 "$mpi" run "$here/near-far.toml" -o "nf-$schedule.h5" --threads 1 --mode heron1 --schedule "$schedule" \
+    2> "nf-$schedule.log"
+  label="np 2 near/far strips, --schedule $schedule, identical to serial"; check same_file nf-serial.h5 "nf-$schedule.h5"
+done
 
 # 3. Sweeps.
 for c in h34-40kt h34-60kt; do "$serial" run "$here/sweep/$c.toml" -o "run-$c.h5" -q; done
@@ -93,6 +115,11 @@ label="run-time error on rank 1: exit 2 ($rc)"; check [ "$rc" -eq 2 ]
 label="run-time error on rank 1: one message"; check one_error near.log
 label="run-time error on rank 1: names observer 701"; check grep -q "point 701" near.log
 label="run-time error on rank 1: no output file"; check no_output near.h5
+set +e; mpirun2 "$mpi" run near.toml -o near.h5 --threads 1 --schedule static 2> near-static.log; rc=$?; set -e
+label="run-time error, --schedule static: exit 2 ($rc)"; check [ "$rc" -eq 2 ]
+label="run-time error, --schedule static: one message"; check one_error near-static.log
+label="run-time error, --schedule static: names observer 701"; check grep -q "point 701" near-static.log
+label="run-time error, --schedule static: no output file"; check no_output near.h5
 # 4c. A sweep with the bad case: one message, no file.
 printf 'h34-40kt.toml\n%s\n' "$work/near.toml" > "$work/bad-sweep.txt"
 cp "$here/sweep/h34-40kt.toml" "$work/"
@@ -100,10 +127,83 @@ set +e; mpirun2 "$mpi" sweep bad-sweep.txt -o bad-sweep.h5 -q 2> bad-sweep.log; 
 label="bad sweep: exit 2 ($rc)"; check [ "$rc" -eq 2 ]
 label="bad sweep: one message"; check one_error bad-sweep.log
 label="bad sweep: no output file"; check no_output bad-sweep.h5
-# 4d. --csv with more than one rank is refused once.
-set +e; mpirun2 "$mpi" run "$here/small-grid.toml" -o x.h5 --csv x.csv 2> csv.log; rc=$?; set -e
-label="--csv under np 2 refused: exit 2 ($rc), one message"; check one_error csv.log
-label="--csv under np 2: no output file"; check no_output x.h5
+
+# 5. --csv and --report under np 2: byte for byte the serial run's.
+"$serial" run "$here/small-grid.toml" --csv small-serial.csv --report -q --threads 2 > small-serial.report
+for schedule in static dynamic; do
+  mpirun2 "$mpi" run "$here/small-grid.toml" -o "small-$schedule.h5" --csv "small-$schedule.csv" --report \
+    --threads 1 --schedule "$schedule" > "small-$schedule.report" 2> "small-csv-$schedule.log"
+  label="np 2 --csv, --schedule $schedule: byte-identical to serial"; check cmp small-serial.csv "small-$schedule.csv"
+  label="np 2 --report, --schedule $schedule: identical to serial"; check cmp small-serial.report "small-$schedule.report"
+  label="np 2 --csv with -o, --schedule $schedule: HDF5 identical to serial"; check same_file small-serial.h5 "small-$schedule.h5"
+done
+# Several blocks (the ground grid is two serial blocks), --csv alone.
+"$serial" run "$root/configs/h34-footprint.toml" --csv fp-serial.csv -q --threads 2
+mpirun2 "$mpi" run "$root/configs/h34-footprint.toml" --csv fp-mpi.csv --threads 1 2> fp-csv.log
+label="np 2 H-34 footprint --csv: byte-identical to serial"; check cmp fp-serial.csv fp-mpi.csv
+label="np 2 --csv alone writes no HDF5 file (as serially)"; check no_output h34-footprint.h5
+rm -f fp-serial.csv fp-mpi.csv
+# 5b. An unwritable CSV path: the serial run's status, one message, nothing left.
+set +e; "$serial" run "$here/small-grid.toml" -o csv-bad-serial.h5 --csv "$work/no-such-dir/x.csv" -q 2> /dev/null
+serial_rc=$?
+mpirun2 "$mpi" run "$here/small-grid.toml" -o csv-bad.h5 --csv "$work/no-such-dir/x.csv" 2> csv-bad.log; rc=$?; set -e
+label="unwritable CSV under np 2: exit $rc, as serially ($serial_rc), non-zero"; check [ "$rc" -eq "$serial_rc" -a "$rc" -ne 0 ]
+label="unwritable CSV under np 2: one message"; check one_error csv-bad.log
+label="unwritable CSV under np 2: the message names the CSV"; check grep -q "cannot write $work/no-such-dir/x.csv" csv-bad.log
+label="unwritable CSV under np 2: no HDF5 file or temporary"; check no_output csv-bad.h5
+# 5c. The disk fills while rank 0 writes the CSV (a 64 KiB tmpfs; root
+#     only): every rank stops, one message, nothing left on either disk.
+mkdir -p full
+if mount -t tmpfs -o size=64k tmpfs full 2>/dev/null; then
+  set +e; mpirun2 "$mpi" run "$root/configs/h34-footprint.toml" -o full-disk.h5 --csv full/x.csv --threads 1 \
+    2> full.log; rc=$?; set -e
+  label="full disk under the CSV, np 2: exit 1 ($rc)"; check [ "$rc" -eq 1 ]
+  label="full disk under the CSV, np 2: one message naming the CSV"; check grep -q "cannot write full/x.csv" full.log
+  label="full disk under the CSV, np 2: only one message"; check one_error full.log
+  label="full disk under the CSV, np 2: no CSV or temporary left"; check [ -z "$(ls -A full)" ]
+  label="full disk under the CSV, np 2: no HDF5 file or temporary left"; check no_output full-disk.h5
+  umount full
+else
+  echo "SKIP: full disk under the CSV (cannot mount a tmpfs here)"
+fi
+
+# 6. A command-line error: printed once; every rank exits with its code.
+set +e; "$serial" run --schedule-typo "$here/small-grid.toml" > parse-serial.out 2>&1; serial_rc=$?
+mpirun2 sh -c '"$0" "$@"; echo "heron exit $?"' "$mpi" run --schedule-typo "$here/small-grid.toml" > parse-mpi.out 2>&1
+set -e
+label="CLI error under np 2: one 'Run with --help' line"; check [ "$(grep -c 'Run with --help' parse-mpi.out)" -eq 1 ]
+label="CLI error under np 2: the serial message, once"; check [ "$(grep -c -F -x -f <(grep -v '^$' parse-serial.out) parse-mpi.out)" -eq "$(grep -vc '^$' parse-serial.out)" ]
+label="CLI error under np 2: both ranks exit $serial_rc"; check [ "$(grep -c "^heron exit $serial_rc\$" parse-mpi.out)" -eq 2 -a "$serial_rc" -ne 0 ]
+set +e; mpirun2 "$mpi" run "$here/small-grid.toml" --schedule sideways > schedule-mpi.out 2>&1; set -e
+label="--schedule sideways under np 2: one message naming the choices"; check [ "$(grep -c 'sideways not in {dynamic,static}' schedule-mpi.out)" -eq 1 ]
+
+# 7. SIGTERM in the middle of a sweep (serially, and mpirun -np 2): no
+#    temporary file or directory left, the old target untouched.
+for i in 1 2 3 4 5 6; do cp "$root/configs/h34-footprint.toml" "kill$i.toml"; done
+printf 'kill%s.toml\n' 1 2 3 4 5 6 > kill.txt
+killed_sweep() {  # $1: label, then the command line
+  local what=$1; shift
+  rm -rf killed.h5.sweep.* killed.h5.tmp.*
+  echo "old bytes" > killed.h5 && cp killed.h5 killed.old
+  "$@" kill.txt -o killed.h5 -q > kill.log 2>&1 & local pid=$!
+  local waited=0
+  # Until the first case's file is in the scratch directory (at most 120 s).
+  until ls killed.h5.sweep.*/0.h5 >/dev/null 2>&1 || [ $waited -ge 1200 ]; do sleep 0.1; waited=$((waited + 1)); done
+  label="$what: the sweep was under way (a case file in its scratch directory)"
+  check ls -d killed.h5.sweep.* >/dev/null
+  kill -TERM $pid
+  ( sleep 60; kill -KILL $pid 2>/dev/null ) & local watchdog=$!  # no hang, whatever happens
+  set +e; wait $pid; local rc=$?; kill $watchdog 2>/dev/null; wait $watchdog 2>/dev/null; set -e
+  sleep 2  # the ranks' handlers (mpirun sends them SIGTERM) finish
+  label="$what: killed, non-zero exit ($rc)"; check [ "$rc" -ne 0 ]
+  label="$what: no scratch directory or temporary file left"
+  check [ -z "$(ls -d killed.h5.sweep.* killed.h5.tmp.* 2>/dev/null)" ]
+  label="$what: the target keeps its old bytes"; check cmp killed.old killed.h5
+  label="$what: the handler says what it removed"; check grep -q "interrupted by signal 15; removed [1-9]" kill.log
+  cat kill.log >> kill-all.log
+}
+killed_sweep "SIGTERM during a serial sweep" "$serial" sweep
+killed_sweep "SIGTERM during an np 2 sweep" mpirun --allow-run-as-root --oversubscribe -np 2 "$mpi" sweep --threads 1
 
 for f in *.log; do echo "--- $f"; cat "$f"; done
 echo "tests/mpi/run.sh: $failures failure(s)"
