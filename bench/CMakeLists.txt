@@ -3,6 +3,7 @@
 #   kernel_bench     BM_SourceTimeKernel/<K>/<N>, BM_Heron1Kernel, BM_Heron1Baseline
 #   footprint_bench  BM_Footprint/<mode>/<threads> (UseRealTime), Phase I, sweeps
 #   memory_probe     peak resident memory of EvaluateFootprint on a large grid
+#   thread_ratio     2 threads / 1 thread on the 100 x 100 grid, median of alternating pairs
 # bench_main.cpp picks the kernels' SIMD level from HERON_SIMD (unset: the best).
 # heron1_1969_baseline.cpp is the 1969-algorithm BASELINE, not library code.
 find_package(benchmark REQUIRED)
@@ -18,3 +19,6 @@ endforeach()
 
 add_executable(memory_probe memory_probe.cpp)
 target_link_libraries(memory_probe PRIVATE heron_bench_common heron_warnings)
+
+add_executable(thread_ratio thread_ratio.cpp)
+target_link_libraries(thread_ratio PRIVATE heron_bench_common heron_warnings)

@@ -1,6 +1,7 @@
-// The benchmarks' main: Google Benchmark's, after choosing the kernels'
-// instruction-set level from HERON_SIMD (as `heron run` does; unset = the
-// best this CPU supports), which the output's context records.
+// The benchmarks' main: Google Benchmark's, after the process set-up of
+// `heron run` (RetainFreedMemory, and the kernels' instruction-set level from
+// HERON_SIMD, unset = the best this CPU supports, which the output's context
+// records).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -8,8 +9,11 @@
 #include <stdexcept>
 
 #include "heron/acoustics.hpp"
+#include "heron/footprint.hpp"
 
 int main(int argc, char** argv) {
+  // As `heron run` does: iterations reuse the pages of the previous one.
+  heron::RetainFreedMemory();
   const char* level = std::getenv("HERON_SIMD");
   try {
     heron::UseSimdLevel(level != nullptr ? level : "auto");

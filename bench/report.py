@@ -136,6 +136,8 @@ fig.suptitle("HERON Phase II cost, H-34 case, one thread (bench/run.sh)")
 fig.tight_layout()
 fig.savefig(png_path, dpi=90)
 
+ratio_path = os.path.join(res, "thread_ratio.txt")
+thread_ratio = open(ratio_path).read().strip() if os.path.exists(ratio_path) else "not run"
 machine = open(os.path.join(res, "machine.txt")).read().strip()
 memory = open(os.path.join(res, "memory.txt")).read().strip() if os.path.exists(os.path.join(res, "memory.txt")) else "not run"
 md = f"""# HERON benchmarks
@@ -192,6 +194,17 @@ build). Do not edit by hand: the numbers below are from one run.
 ## Ratios (from this run)
 
 {chr(10).join(lines)}
+
+## 2 threads / 1 thread, alternating pairs (baseline build)
+
+`bench/thread_ratio`: EvaluateFootprint on the 100 x 100 grid, 1 thread
+then 2, repeated; the ratio of each pair, then the median (target >= 1.9).
+On this shared machine single benchmarks drift between a fast and a slow
+phase for seconds at a time; a pair sees one phase.
+
+```
+{thread_ratio}
+```
 
 ## The kernels at each instruction-set level (baseline build, one thread)
 

@@ -16,7 +16,7 @@ min_time=${MIN_TIME:-0.5}
 build() {  # build DIR NATIVE
   cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=Release -DHERON_BUILD_BENCH=ON -DHERON_BUILD_TESTS=OFF \
         -DHERON_NATIVE="$2" >/dev/null
-  cmake --build "$1" -j2 --target kernel_bench footprint_bench memory_probe >/dev/null
+  cmake --build "$1" -j2 --target kernel_bench footprint_bench memory_probe thread_ratio >/dev/null
 }
 run() {  # run DIR TAG
   "$1/bench/kernel_bench" --benchmark_min_time="$min_time" --benchmark_format=console \
@@ -35,6 +35,7 @@ for level in sse2 avx2 avx512; do
       --benchmark_out="$out/kernel_simd_$level.json" --benchmark_out_format=json >/dev/null 2>&1 ||
     echo "bench/run.sh: level $level not supported here, skipped" >&2
 done
+build-bench/bench/thread_ratio "${PAIRS:-25}" > "$out/thread_ratio.txt"
 if [ "$native" = 1 ]; then build build-native ON; run build-native native; fi
 if [ "${QUICK:-0}" != 1 ]; then
   build-bench/bench/memory_probe 1000 1000 exact > "$out/memory.txt"

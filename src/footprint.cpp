@@ -8,6 +8,9 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -277,6 +280,13 @@ std::shared_ptr<const PhaseOne> ComputePhaseOne(const RotorCase& rc, const RunOp
     }
   }
   return phase_one;
+}
+
+void RetainFreedMemory() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest allowed value
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
 }
 
 ThreadScope::ThreadScope(int threads) {

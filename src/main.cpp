@@ -250,6 +250,8 @@ int main(int argc, char** argv) {
   // HDF5's exit handler would close files again after a failed close (a full
   // disk) and crash; the writers close everything themselves.
   H5dont_atexit();
+  // Blocks of a streamed run reuse the previous block's pages.
+  heron::RetainFreedMemory();
   // SIGINT/SIGTERM remove every temporary output file before exiting.
   heron::InstallSignalCleanup();
 #ifdef HERON_WITH_MPI  // --- MPI (issue 6): initialised for the life of main() ---

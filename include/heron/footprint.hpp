@@ -64,6 +64,14 @@ struct PhaseOne;
 std::shared_ptr<const PhaseOne> ComputePhaseOne(const RotorCase& rotor_case, const RunOptions& options);
 
 // Limits oneTBB to `threads` workers (0: all cores) while it lives.
+// For executables, once at start-up: freed memory stays in the process
+// (glibc: no mmap below 32 MiB, no trimming) so that the next block of a
+// streamed run, or the next benchmark iteration, reuses pages already
+// mapped. A first touch costs about 15 us per 4 KiB page on the virtual
+// machines measured (3.4 MB: 13 ms), is serial where the memory is zeroed,
+// and would otherwise recur for every block.
+void RetainFreedMemory();
+
 class ThreadScope {
  public:
   explicit ThreadScope(int threads);
