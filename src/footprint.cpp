@@ -140,6 +140,12 @@ void CheckDiagnostics(const RotorCase& rc, const std::vector<ObserverOutcome>& o
     for (int h = 0; h < H; ++h) {
       const KernelDiagnostics& d = outcomes[j * H + h].diagnostics;
       const Rotor& rotor = rc.rotors[h];
+      // Names are built only for an observer that fails (building them for
+      // every one cost 7,000 instructions each, serially: measured).
+      if (!d.emission_failed && !(d.min_distance < 0.5 * rotor.radius) && !(d.min_doppler <= 0.05) &&
+          !d.non_finite) {
+        continue;
+      }
       const auto [name, where] = name_of(j);
       const std::string who = name + ", rotor " + std::to_string(h + 1);
       if (d.emission_failed) {

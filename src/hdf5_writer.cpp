@@ -95,6 +95,7 @@ struct Hdf5FootprintWriter::State {
   // The set being written.
   Handle group;
   ObserverSetKind kind = ObserverSetKind::kList;
+  int compression = kDefaultHdf5Compression;
   std::size_t nx = 0, ny = 0, n = 0;  // grid shape, or n observers
   bool created = false;
   int kmax = 0;
@@ -140,7 +141,7 @@ struct Hdf5FootprintWriter::State {
           std::string("attribute ") + name);
   }
 
-  // A chunked, deflated dataset of doubles (or int32 when `integer`) with
+  // A chunked (and, unless compression is 0, deflated) dataset of doubles (or int32 when `integer`) with
   // units, long_name and (for data) _FillValue.
   Handle Create(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims,
                 const char* units, const std::string& long_name, bool fill, bool integer = false) const {
@@ -160,8 +161,10 @@ struct Hdf5FootprintWriter::State {
     for (hsize_t d : dims) empty = empty || d == 0;
     if (!empty) {
       Check(H5Pset_chunk(dcpl, rank, chunk.data()), name);
-      Check(H5Pset_shuffle(dcpl), name);
-      Check(H5Pset_deflate(dcpl, 4), name);
+      if (compression > 0) {
+        Check(H5Pset_shuffle(dcpl), name);
+        Check(H5Pset_deflate(dcpl, static_cast<unsigned>(compression)), name);
+      }
     }
     const hid_t type = integer ? H5T_STD_I32LE : H5T_IEEE_F64LE;
     if (fill && !integer) Check(H5Pset_fill_value(dcpl, H5T_NATIVE_DOUBLE, &kFill), name);
@@ -317,12 +320,18 @@ struct Hdf5FootprintWriter::State {
 };
 
 Hdf5FootprintWriter::Hdf5FootprintWriter(const std::string& path, const RotorCase& rotor_case,
-                                         Mode mode, bool as_printed, const std::string& history) {
+                                         Mode mode, bool as_printed, const std::string& history,
+                                         int compression) {
+  if (compression < 0 || compression > 9) {
+    throw std::invalid_argument("HDF5 compression: expected a deflate level 0..9, found " +
+                                std::to_string(compression));
+  }
   // Errors are reported once, by exception, not printed by the library.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   state_ = std::make_unique<State>(path);
   State& s = *state_;
   s.rotor_case = &rotor_case;
+  s.compression = compression;
   // The 1.8 format moves large attributes (the case text) to dense storage.
   const Handle fapl(s.Check(H5Pcreate(H5P_FILE_ACCESS), "file properties"), H5Pclose);
   s.Check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "file properties");

@@ -49,6 +49,7 @@ struct RunArguments {
   bool report = false;
   bool quiet = false;
   heron::RunOptions options;
+  int compression = heron::kDefaultHdf5Compression;  // deflate level of -o, 0 = none
   std::string schedule = "dynamic";  // MPI builds: how observer tasks go to the ranks
 };
 
@@ -76,6 +77,11 @@ void AddRunOptions(CLI::App& run, RunArguments& args) {
   run.add_flag("--report", args.report,
                "print the report (in the style of the 1969 print) on stdout");
   run.add_flag("-q,--quiet", args.quiet, "no progress bar");
+  run.add_option("--compression", args.compression,
+                 "deflate level of the HDF5 datasets, 0 = none (default 1; 0 writes a 10^6 grid "
+                 "2.6x faster, 40 % larger)")
+      ->check(CLI::Range(0, 9))
+      ->type_name("LEVEL");
 #ifdef HERON_WITH_MPI  // --- MPI (issue 6) ---
   run.add_option("--schedule", args.schedule,
                  "under mpirun: dynamic (default: a work queue) or static (blocks dealt round-robin)")
@@ -162,7 +168,7 @@ int Run(RunArguments& args, const std::string& history) {
   std::unique_ptr<heron::CsvFootprintWriter> csv;
   if (!args.hdf5_path.empty()) {
     hdf5 = std::make_unique<heron::Hdf5FootprintWriter>(args.hdf5_path, rotor_case, options.mode,
-                                                        options.as_printed, history);
+                                                        options.as_printed, history, args.compression);
   }
   if (!args.csv_path.empty()) csv = std::make_unique<heron::CsvFootprintWriter>(args.csv_path);
 
@@ -314,7 +320,8 @@ int main(int argc, char** argv) {
       return heron::mpi::RunDistributed({args.case_path, args.hdf5_path, args.csv_path, args.report,
                                          args.options, HistoryLine(argc, argv),
                                          args.schedule == "static" ? heron::mpi::Schedule::kStatic
-                                                                   : heron::mpi::Schedule::kDynamic});
+                                                                   : heron::mpi::Schedule::kDynamic,
+                                         args.compression});
     }
 #endif
     // --- end MPI and sweeps ---

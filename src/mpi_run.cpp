@@ -368,7 +368,7 @@ int RunDistributed(const RunRequest& request) {
   failure = CaptureFailure([&] {
     if (!req.hdf5_path.empty()) {
       hdf5 = std::make_unique<Hdf5FootprintWriter>(req.hdf5_path, rc, options.mode, options.as_printed,
-                                                   req.history);
+                                                   req.history, req.compression);
     }
   });
   // Creating the file is collective: a rank that fails there has failed in

@@ -48,6 +48,7 @@
 #include "heron/error.hpp"
 
 #include "heron/footprint.hpp"
+#include "heron/writers.hpp"
 
 namespace heron::mpi {
 
@@ -79,6 +80,7 @@ struct RunRequest {
   RunOptions options;
   std::string history;
   Schedule schedule = Schedule::kDynamic;
+  int compression = kDefaultHdf5Compression;  // deflate level of the HDF5 output, 0 = none
 };
 
 // `heron run` on every rank of MPI_COMM_WORLD (collective). Prints errors and

@@ -41,10 +41,18 @@ void WriteHdf5(const RotorCase& rotor_case, const Footprint& footprint, const st
 // its observers (grid blocks hold whole rows), then Finish. The file is a
 // temporary beside `path` until Finish renames it; destroying the writer
 // before Finish removes it.
+// Deflate level of the HDF5 datasets by default. Level 1: on a 10^6-observer
+// grid the file is 0.7 % larger than at level 4 and written 10 % faster;
+// without compression it is 40 % larger and the run 2.6x faster (deflate,
+// in the writing thread, is then most of the run: BENCHMARKS.md).
+constexpr int kDefaultHdf5Compression = 1;
+
 class Hdf5FootprintWriter {
  public:
+  // compression: 0 = none, 1..9 = deflate level (after the byte shuffle).
   Hdf5FootprintWriter(const std::string& path, const RotorCase& rotor_case, Mode mode,
-                      bool as_printed, const std::string& history);
+                      bool as_printed, const std::string& history,
+                      int compression = kDefaultHdf5Compression);
   ~Hdf5FootprintWriter();
   Hdf5FootprintWriter(const Hdf5FootprintWriter&) = delete;
   Hdf5FootprintWriter& operator=(const Hdf5FootprintWriter&) = delete;

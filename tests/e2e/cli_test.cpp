@@ -247,3 +247,31 @@ TEST_F(Cli, UnknownSimdLevelIsRefusedNamingTheVariable) {
 }
 
 }  // namespace heron_simd_cli
+
+namespace heron_compression_cli {
+
+// --compression sets the deflate level of the HDF5 datasets (0 = none); the
+// values written do not depend on it.
+TEST_F(Cli, CompressionLevelChangesTheFiltersNotTheValues) {
+  ASSERT_EQ(Heron("run " + kH151 + " -o deflated.h5").exit_code, 0);
+  const Result plain = Heron("run " + kH151 + " -o plain.h5 --compression 0");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  auto filters = [&](const char* file) {
+    const std::string out = (base_ / "filters.txt").string();
+    const std::string command = "h5dump -p -H " + Quote(work() / file) + " > " + Quote(out);
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    return ReadFile(out);
+  };
+  EXPECT_NE(filters("deflated.h5").find("DEFLATE { LEVEL 1 }"), std::string::npos)
+      << "the default must be deflate level 1";
+  EXPECT_EQ(filters("plain.h5").find("DEFLATE"), std::string::npos)
+      << "--compression 0 must write no deflate filter";
+  const std::string diff = "h5diff " + Quote(work() / "deflated.h5") + " " + Quote(work() / "plain.h5") +
+                           " /points > " + Quote(base_ / "diff.txt");
+  EXPECT_EQ(std::system(diff.c_str()), 0) << "the datasets must hold the same values: " << ReadFile(base_ / "diff.txt");
+  const Result bad = Heron("run " + kH151 + " -o bad.h5 --compression 12");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--compression"), std::string::npos) << bad.err;
+}
+
+}  // namespace heron_compression_cli
