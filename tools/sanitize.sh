@@ -43,8 +43,13 @@ for stage in "${stages[@]}"; do
     tsan)
       configure_and_build build-tsan "-fsanitize=thread"
       # halt_on_error: a race is a failure, not a warning in a log. The
-      # e2e tests' heron runs inherit these options.
-      TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/tsan.supp" \
+      # e2e tests' heron runs inherit these options. history_size=7 (the
+      # largest): the suppressions of tests/tsan.supp match frames of the
+      # earlier access too, and with the default history TSan often cannot
+      # restore that stack for the faster kernels ("failed to restore the
+      # stack"), so TBB's own task hand-off went unsuppressed (threads_test,
+      # heron1: 5 failures in 12 runs; 0 in 12 with it).
+      TSAN_OPTIONS="history_size=7:halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/tsan.supp" \
         ctest --test-dir build-tsan --output-on-failure -j"$jobs" \
           -R 'Thread|Footprint|threads|Cli|Robustness'
       ;;
