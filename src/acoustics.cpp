@@ -335,7 +335,6 @@ void Heron1Spectrum(const Rotor& rotor, const Heron1Coefficients& coefficients, 
     in.samples = samples;
     in.omega = rotor.omega;
     in.psi0 = rotor.psi0;
-    in.T = T;
     in.dT = dT;
     for (int i = 0; i < 3; ++i) {
       in.V[i] = V[i];

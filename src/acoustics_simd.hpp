@@ -47,7 +47,7 @@ struct Heron1Inputs {
   const double* force_rate = nullptr;
   int num_stations = 0, K = 0, KX = 0, KF = 0;
   int blades = 0, samples = 0;  // B, M / B
-  double omega = 0.0, psi0 = 0.0, T = 0.0, dT = 0.0;  // rad/s, rad, s, s
+  double omega = 0.0, psi0 = 0.0, dT = 0.0;  // rad/s, rad, s (between samples)
   double V[3] = {0, 0, 0};                            // hub velocity, m/s
   double b[3] = {0, 0, 0};                            // X_0 - X_H0 - V T/2, m
   double c0 = 0.0, tau_hub = 0.0;                     // m/s; the hub's propagation time, s

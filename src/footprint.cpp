@@ -288,6 +288,24 @@ std::shared_ptr<const PhaseOne> ComputePhaseOne(const RotorCase& rc, const RunOp
   return phase_one;
 }
 
+std::size_t BlockStep(const ObserverSet& set) {
+  if (set.kind != ObserverSetKind::kGrid) return kBlockObservers;
+  return std::max<std::size_t>(1, kBlockObservers / set.x.size()) * set.x.size();
+}
+
+std::pair<std::string, std::string> NameObserver(const RotorCase& rc, const ObserverSet& set,
+                                                 bool plain, std::size_t i) {
+  if (plain) {
+    const std::string& origin = rc.observers[i].origin;
+    return {"observer " + std::to_string(i + 1), origin.empty() ? rc.source_name : origin};
+  }
+  const Vec3 p = set.Position(i);
+  char text[160];
+  std::snprintf(text, sizeof text, "observer set %s point %zu at (%.6g, %.6g, %.6g) m",
+                set.name.c_str(), i + 1, p[0], p[1], p[2]);
+  return {text, set.origin};
+}
+
 void RetainFreedMemory() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest allowed value

@@ -133,9 +133,6 @@ class Progress {
   bool shown_ = false;
 };
 
-// Observers per block: a grid block holds whole rows. Each block's results
-// go to disk before the next is computed, so memory stays bounded.
-constexpr std::size_t kBlockObservers = 1 << 15;
 
 std::string HistoryLine(int argc, char** argv) {
   char stamp[32];
@@ -181,27 +178,15 @@ int Run(RunArguments& args, const std::string& history) {
   for (const heron::ObserverSet& set : sets) {
     if (hdf5) hdf5->BeginSet(set);
     const std::size_t n = set.size();
-    const std::size_t step = set.kind == heron::ObserverSetKind::kGrid
-                                 ? std::max<std::size_t>(1, kBlockObservers / set.x.size()) * set.x.size()
-                                 : kBlockObservers;
+    const std::size_t step = heron::BlockStep(set);
     for (std::size_t first = 0; first < n; first += step) {
       const std::size_t count = std::min(step, n - first);
       positions.resize(count);
       for (std::size_t j = 0; j < count; ++j) positions[j] = set.Position(first + j);
       const bool plain = set.name == "points" && &set == &sets.front() && !rotor_case.observers.empty();
       const heron::Footprint block = heron::EvaluateObservers(
-          rotor_case, *phase_one, positions, [&](std::size_t j) -> std::pair<std::string, std::string> {
-            const std::size_t i = first + j;
-            if (plain) {
-              const std::string& origin = rotor_case.observers[i].origin;
-              return {"observer " + std::to_string(i + 1), origin.empty() ? rotor_case.source_name : origin};
-            }
-            const heron::Vec3 p = set.Position(i);
-            char text[160];
-            std::snprintf(text, sizeof text, "observer set %s point %zu at (%.6g, %.6g, %.6g) m",
-                          set.name.c_str(), i + 1, p[0], p[1], p[2]);
-            return {text, set.origin};
-          });
+          rotor_case, *phase_one, positions,
+          [&](std::size_t j) { return heron::NameObserver(rotor_case, set, plain, first + j); });
       evaluation_s += block.wall_seconds;
       heron::MergeConvergence(convergence, block.convergence, options.mode);
       groups = block.groups.size();

@@ -30,7 +30,6 @@ MPI_Comm g_writer_comm = MPI_COMM_NULL;
 
 // The serial `heron run`'s largest block (src/main.cpp): memory per rank
 // stays bounded.
-constexpr std::size_t kBlockObservers = 1 << 15;
 constexpr std::size_t kBlocksPerRank = 4;   // static schedule: blocks per rank and epoch
 constexpr std::size_t kTasksPerRank = 16;   // dynamic schedule: tasks per rank and epoch
 
@@ -61,12 +60,6 @@ class WriterScope {
   ~WriterScope() { SetWriterCommunicator(MPI_COMM_NULL); }
 };
 
-// The serial run's block of a set (src/main.cpp): whole grid rows, at most
-// kBlockObservers observers. The epochs of the distributed run.
-std::size_t SerialStep(const ObserverSet& set) {
-  return set.kind == ObserverSetKind::kGrid ? std::max<std::size_t>(1, kBlockObservers / set.x.size()) * set.x.size()
-                                            : kBlockObservers;
-}
 
 // The work queue: one 64-bit counter in rank 0's memory, read and advanced
 // atomically by any rank (MPI-3 passive-target RMA). Construction and
@@ -400,17 +393,7 @@ int RunDistributed(const RunRequest& request) {
   for (std::size_t s = 0; s < sets.size(); ++s) {
     const ObserverSet& set = sets[s];
     const bool plain = s == 0 && !rc.observers.empty();
-    auto name_of = [&](std::size_t i) -> std::pair<std::string, std::string> {
-      if (plain) {
-        const std::string& origin = rc.observers[i].origin;
-        return {"observer " + std::to_string(i + 1), origin.empty() ? rc.source_name : origin};
-      }
-      const Vec3 p = set.Position(i);
-      char text[160];
-      std::snprintf(text, sizeof text, "observer set %s point %zu at (%.6g, %.6g, %.6g) m", set.name.c_str(), i + 1,
-                    p[0], p[1], p[2]);
-      return {text, set.origin};
-    };
+    auto name_of = [&](std::size_t i) { return NameObserver(rc, set, plain, i); };
     double t0 = Now();
     if (hdf5) Collective(rank, [&] { hdf5->BeginSet(set); });
     io_s += Now() - t0;
@@ -422,7 +405,7 @@ int RunDistributed(const RunRequest& request) {
     groups = empty.groups.size();
     const std::size_t n = set.size();
     const std::size_t row = set.kind == ObserverSetKind::kGrid ? set.x.size() : 1;
-    const std::size_t epoch_step = SerialStep(set);
+    const std::size_t epoch_step = BlockStep(set);
     for (std::size_t epoch_first = 0; epoch_first < n; epoch_first += epoch_step) {
       const std::size_t epoch_count = std::min(epoch_step, n - epoch_first);
       // Tasks of whole rows; every observer's values are independent of its

@@ -41,7 +41,6 @@ namespace {
 namespace fs = std::filesystem;
 
 // The serial `heron run` blocks (src/main.cpp): the same observers per block.
-constexpr std::size_t kBlockObservers = 1 << 15;
 
 struct SweepCase {
   std::string path;  // as opened (LIST's directory joined)
@@ -112,26 +111,14 @@ ConvergenceSummary EvaluateCase(const RotorCase& rc, const RunOptions& options, 
     const bool plain = s == 0 && !rc.observers.empty();
     writer.BeginSet(set);
     const std::size_t n = set.size();
-    const std::size_t step = set.kind == ObserverSetKind::kGrid
-                                 ? std::max<std::size_t>(1, kBlockObservers / set.x.size()) * set.x.size()
-                                 : kBlockObservers;
+    const std::size_t step = BlockStep(set);
     for (std::size_t first = 0; first < n; first += step) {
       const std::size_t count = std::min(step, n - first);
       positions.resize(count);
       for (std::size_t j = 0; j < count; ++j) positions[j] = set.Position(first + j);
       const Footprint block =
-          EvaluateObservers(rc, *phase_one, positions, [&](std::size_t j) -> std::pair<std::string, std::string> {
-            const std::size_t i = first + j;
-            if (plain) {
-              const std::string& origin = rc.observers[i].origin;
-              return {"observer " + std::to_string(i + 1), origin.empty() ? rc.source_name : origin};
-            }
-            const Vec3 p = set.Position(i);
-            char text[160];
-            std::snprintf(text, sizeof text, "observer set %s point %zu at (%.6g, %.6g, %.6g) m",
-                          set.name.c_str(), i + 1, p[0], p[1], p[2]);
-            return {text, set.origin};
-          });
+          EvaluateObservers(rc, *phase_one, positions,
+                           [&](std::size_t j) { return NameObserver(rc, set, plain, first + j); });
       MergeConvergence(convergence, block.convergence, options.mode);
       writer.WriteBlock(first, block);
       observers += count;

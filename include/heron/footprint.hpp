@@ -64,6 +64,18 @@ struct PhaseOne;
 std::shared_ptr<const PhaseOne> ComputePhaseOne(const RotorCase& rotor_case, const RunOptions& options);
 
 // Limits oneTBB to `threads` workers (0: all cores) while it lives.
+// Streamed runs (heron run, sweep, MPI) evaluate and write a set block by
+// block: whole grid rows, at most kBlockObservers observers, so memory stays
+// bounded. The values do not depend on the blocking.
+constexpr std::size_t kBlockObservers = 1 << 15;
+std::size_t BlockStep(const ObserverSet& set);
+
+// Observer i of a set as error messages name it: {who, where}. `plain`: the
+// set is the case's own observer list (named "observer N", at its card or
+// key), else "observer set NAME point N at (x, y, z) m".
+std::pair<std::string, std::string> NameObserver(const RotorCase& rc, const ObserverSet& set,
+                                                 bool plain, std::size_t i);
+
 // For executables, once at start-up: freed memory stays in the process
 // (glibc: no mmap below 32 MiB, no trimming) so that the next block of a
 // streamed run, or the next benchmark iteration, reuses pages already
