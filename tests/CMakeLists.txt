@@ -84,3 +84,10 @@ endforeach()
 add_test(NAME SimdObjectsDefineOnlyTheirEntryPoints
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit/simd_objects_check.sh ${heron_simd_objects})
 set_tests_properties(SimdObjectsDefineOnlyTheirEntryPoints PROPERTIES LABELS unit)
+
+# The shipped cases against the stored digests of a reference run: CSV and
+# report bytes, every HDF5 dataset and attribute (tests/regression/).
+add_test(NAME RegressionOutputsUnchanged
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_test.py
+                 $<TARGET_FILE:heron> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/regression_work)
+set_tests_properties(RegressionOutputsUnchanged PROPERTIES LABELS e2e)
