@@ -10,7 +10,10 @@ tests/data/regression/digests.json:
   - every HDF5 dataset: its type, shape and raw values (SHA-256), and its
     attributes other than dimension-scale references;
   - the HDF5 root and group attributes other than those that name the run
-    (history, source, version, date).
+    (history, source, version, date) and the echo of the input file's text
+    (case_text: its comments are not results).
+The cases are run from SOURCE_DIR with relative paths, so that the file
+names recorded in the outputs do not depend on where the tree is.
 A refactor must leave all of these unchanged. --generate rewrites the
 digests from the given executable; do that only for a deliberate change of
 the outputs and say why in the commit.
@@ -25,7 +28,7 @@ import h5py
 import numpy as np
 
 # Attributes that name the program run, not the results.
-VOLATILE = {"history", "source", "version", "date_created"}
+VOLATILE = {"history", "source", "version", "date_created", "case_text"}
 # Object references: their bytes are file addresses.
 REFERENCES = {"DIMENSION_LIST", "REFERENCE_LIST"}
 
@@ -86,8 +89,8 @@ def hdf5_digests(path: pathlib.Path) -> dict:
 def run_case(heron, source, work, name, case, extra):
     h5 = work / f"{name}.h5"
     csv = work / f"{name}.csv"
-    proc = subprocess.run([heron, "run", str(source / case), "-o", str(h5), "--csv", str(csv), "--report",
-                           "-q", *extra], capture_output=True, check=False)
+    proc = subprocess.run([heron, "run", case, "-o", str(h5), "--csv", str(csv), "--report",
+                           "-q", *extra], capture_output=True, check=False, cwd=source)
     if proc.returncode != 0:
         raise SystemExit(f"{name}: heron run exited {proc.returncode}: {proc.stderr.decode()}")
     return {"csv": digest(csv.read_bytes()), "report": digest(proc.stdout), "hdf5": hdf5_digests(h5)}
@@ -95,8 +98,8 @@ def run_case(heron, source, work, name, case, extra):
 
 def run_sweep(heron, source, work):
     h5 = work / "sweep.h5"
-    proc = subprocess.run([heron, "sweep", str(source / "tests/mpi/sweep/sweep.txt"), "-o", str(h5), "-q"],
-                          capture_output=True, check=False)
+    proc = subprocess.run([heron, "sweep", "tests/mpi/sweep/sweep.txt", "-o", str(h5), "-q"],
+                          capture_output=True, check=False, cwd=source)
     if proc.returncode != 0:
         raise SystemExit(f"sweep: heron sweep exited {proc.returncode}: {proc.stderr.decode()}")
     return {"hdf5": hdf5_digests(h5)}
@@ -116,7 +119,8 @@ def compare(expected, actual, where, failures):
 
 
 def main():
-    heron, source, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
+    heron = str(pathlib.Path(sys.argv[1]).resolve())
+    source, work = pathlib.Path(sys.argv[2]).resolve(), pathlib.Path(sys.argv[3]).resolve()
     generate = "--generate" in sys.argv[4:]
     work.mkdir(parents=True, exist_ok=True)
     actual = {name: run_case(heron, source, work, name, case, extra) for name, case, extra in CASES}
