@@ -17,17 +17,15 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 # FindHDF5's C component probes the library with a C compile.
 enable_language(C)
-# --- HERON_MPI (issue 6), part 1 of 2: which HDF5 --------------------------
-# OFF (the default) leaves the search exactly as it was: FindHDF5 asks h5cc,
-# Debian's serial HDF5, even with libhdf5-openmpi-dev installed beside it.
-# ON asks the parallel wrapper h5pcc (Debian: /usr/include/hdf5/openmpi).
+# HERON_MPI decides which HDF5 is found. OFF (the default): FindHDF5 asks
+# h5cc, Debian's serial HDF5, even with libhdf5-openmpi-dev installed beside
+# it. ON: it asks the parallel wrapper h5pcc (Debian: /usr/include/hdf5/openmpi).
 option(HERON_MPI "Build the MPI driver (mpirun heron run/sweep) with parallel HDF5" OFF)
 if(HERON_MPI)
   set(HDF5_PREFER_PARALLEL ON)
   find_program(HERON_H5PCC NAMES h5pcc.openmpi h5pcc REQUIRED)
   set(HDF5_C_COMPILER_EXECUTABLE ${HERON_H5PCC} CACHE FILEPATH "HDF5 C wrapper (parallel)" FORCE)
 endif()
-# --- end HERON_MPI part 1 ---------------------------------------------------
 find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(tomlplusplus 3 REQUIRED)  # Debian's libtomlplusplus-dev ships a CMake config
 find_package(CLI11 2 REQUIRED CONFIG)
@@ -64,10 +62,10 @@ add_library(heron_core STATIC
   src/version.cpp
 )
 add_library(heron::core ALIAS heron_core)
-# `heron sweep` (issue 6): serial and MPI; its header carries the CLI11 options.
+# `heron sweep`, serial and MPI; its header carries the CLI11 options.
 target_sources(heron_core PRIVATE src/sweep.cpp)
 target_link_libraries(heron_core PRIVATE CLI11::CLI11)
-# --- HERON_MPI (issue 6), part 2 of 2: the distributed driver --------------
+# HERON_MPI: the distributed driver (mpirun heron run/sweep), on parallel HDF5.
 if(HERON_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
   if(NOT HDF5_IS_PARALLEL)
@@ -80,7 +78,6 @@ if(HERON_MPI)
   target_compile_definitions(heron_core PUBLIC HERON_WITH_MPI OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
   target_link_libraries(heron_core PUBLIC MPI::MPI_C)
 endif()
-# --- end HERON_MPI part 2 ---------------------------------------------------
 target_include_directories(heron_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_features(heron_core PUBLIC cxx_std_20)
 # hdf5::hdf5_hl is linked explicitly: FindHDF5 does not make it pull in

@@ -1,5 +1,5 @@
-# Benchmarks (STYLE.md; BENCHMARKS.md for the method and the numbers). Built
-# only with -DHERON_BUILD_BENCH=ON; bench/run.sh builds and runs them all.
+# Benchmarks (BENCHMARKS.md has the method and the numbers). Built only with
+# -DHERON_BUILD_BENCH=ON; bench/run.sh builds and runs them all.
 #   kernel_bench     BM_SourceTimeKernel/<K>/<N>, BM_Heron1Kernel, BM_Heron1Baseline
 #   footprint_bench  BM_Footprint/<mode>/<threads> (UseRealTime), Phase I, sweeps
 #   memory_probe     peak resident memory of EvaluateFootprint on a large grid
