@@ -12,8 +12,8 @@ function(heron_add_test name label)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label})
 endfunction()
 
-# Each file is added only once it exists, so the tree builds while the team
-# is still writing them.
+# The test sources by label (unit, physics, e2e), each one gtest executable
+# named after its file; a listed file that does not exist is skipped.
 set(HERON_UNIT_TESTS
   unit/deck_reader_test.cpp
   unit/config_reader_test.cpp
@@ -21,8 +21,8 @@ set(HERON_UNIT_TESTS
   unit/writers_test.cpp
   unit/spectrum_test.cpp
 )
-# Physics checks against analytic results and published data (explicit list:
-# the lead appends files here, e.g. physics/acoustics_test.cpp).
+# Physics checks against analytic results and published data (an explicit
+# list, no GLOB: a new test file is named here).
 set(HERON_PHYSICS_TESTS
   physics/gutin_test.cpp
   physics/retarded_vs_source_time_test.cpp
