@@ -64,18 +64,16 @@ for tag, r in runs.items():
     ev = get(r, "BM_SourceTimeKernel/K:10/N:512", "evals")
     lines.append(f"- **{tag} build** (kernels: {levels.get(tag, '?')} level):")
     if e1 and e2:
-        lines.append(f"  - 2 threads / 1 thread, exact mode (wall time): {e2 / e1:.2f} (target >= 1.9)")
+        lines.append(f"  - 2 threads / 1 thread, exact mode (wall time): {e2 / e1:.2f}")
     if h1 and h2:
-        lines.append(f"  - 2 threads / 1 thread, heron1 mode (wall time): {h2 / h1:.2f} (target >= 1.9)")
+        lines.append(f"  - 2 threads / 1 thread, heron1 mode (wall time): {h2 / h1:.2f}")
     if hk and bk:
-        lines.append(f"  - heron1 mode / 1969 baseline, one thread, per observer (CPU time): {hk / bk:.1f}x "
-                     "(target >= 100x, goal 300x)")
+        lines.append(f"  - heron1 mode / 1969 baseline, one thread, per observer (CPU time): {hk / bk:.1f}x")
     if h1 and get(r, "BM_Heron1BaselineGrid"):
         lines.append(f"  - heron1 end to end (100 x 100 grid) / baseline on 100 grid observers (wall): "
                      f"{h1 / get(r, 'BM_Heron1BaselineGrid'):.1f}x")
     if ev:
-        lines.append(f"  - exact-mode kernel: {ev:.3g} evaluations per second per core, K = 10, double "
-                     "(target >= 1e8)")
+        lines.append(f"  - exact-mode kernel: {ev:.3g} evaluations per second per core, K = 10, double")
     ks = [(int(n.split("K:")[1].split("/")[0]), b["cpu_time"]) for n, b in r.items()
           if n.startswith("BM_SourceTimeKernel/") and n.endswith("N:512")]
     ks.sort()
@@ -198,7 +196,7 @@ build). Do not edit by hand: the numbers below are from one run.
 ## 2 threads / 1 thread, alternating pairs (baseline build)
 
 `bench/thread_ratio`: EvaluateFootprint on the 100 x 100 grid, 1 thread
-then 2, repeated; the ratio of each pair, then the median (target >= 1.9).
+then 2, repeated; the ratio of each pair, then the median.
 On this shared machine single benchmarks drift between a fast and a slow
 phase for seconds at a time; a pair sees one phase.
 
