@@ -4,7 +4,7 @@
 // Prints one line of key=value pairs: VmHWM of this process (kB) before the
 // run (the case and observer list built) and after it (the run's peak), the
 // same from getrusage(ru_maxrss), and the wall time. Measures what
-// EvaluateFootprint holds now: the whole result in memory (no streaming).
+// EvaluateFootprint holds: the whole result in memory (no streaming).
 #include <sys/resource.h>
 
 #include <chrono>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The MPI variant (issue 6): installs OpenMPI and parallel HDF5 if missing,
+# The MPI variant: installs OpenMPI and parallel HDF5 if missing,
 # builds build-mpi with -DHERON_MPI=ON and runs tests/mpi/run.sh (mpirun -np 2
 # on a small grid, the H-34 footprint, the near/far strips with both
 # schedules and sweeps, compared value for value with the serial build's
@@ -8,9 +8,10 @@
 #
 # Run it AFTER tools/test.sh: it uses the serial build/heron as the reference
 # and never configures or builds build/ (when build/heron is missing or
-# older than `heron sweep`, a separate build-mpi-reference/ is built). libhdf5-openmpi-dev installs beside libhdf5-dev
-# without changing what the serial build finds: FindHDF5 asks h5cc (serial)
-# unless HERON_MPI=ON, and the two libraries' symbols are versioned apart.
+# older than `heron sweep`, a separate build-mpi-reference/ is built).
+# libhdf5-openmpi-dev installs beside libhdf5-dev without changing what the
+# serial build finds: FindHDF5 asks h5cc (serial) unless HERON_MPI=ON, and
+# the two libraries' symbols are versioned apart.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 start=$(date +%s)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The main job: builds heron, maps the H-34 case over the ground and draws
-# the map, and prints the 1969-style report of the report's sample case.
+# The worked example: builds heron, maps the H-34 case over the ground,
+# draws the map, and prints the 1969-style report of the report's sample case.
 #   bash tools/run-example.sh            -> h34-footprint.h5, h34-footprint.png, h34.csv, report
 #   bash tools/run-example.sh CASE       -> CASE's stem .h5 and .csv, and the report
 set -euo pipefail

@@ -212,7 +212,7 @@ std::string TestName(const ::testing::TestParamInfo<std::string>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DataBad, BadInput, ::testing::ValuesIn(BadInputs()), TestName);
-// Until tests/data/bad/ has files the suite is empty; HasCases reports that.
+// With no files in tests/data/bad/ the suite is empty; HasCases reports that.
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BadInput);
 
 }  // namespace

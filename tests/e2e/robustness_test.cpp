@@ -1,4 +1,4 @@
-// Issue 5 through the program itself: what heron leaves behind when the disk
+// The program's robustness: what heron leaves behind when the disk
 // is full, the directory cannot be written or the run is interrupted; that
 // the same input gives the same bytes at any thread count; and that no NaN or
 // Inf reaches an output file. Each test runs heron in its own empty directory

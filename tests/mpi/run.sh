@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# MPI checks of issue 6 (called by tools/mpi-test.sh):
+# Checks of the MPI build (called by tools/mpi-test.sh):
 #   tests/mpi/run.sh SERIAL_HERON MPI_HERON WORKDIR
 # 1. mpirun -np 2 heron run on a small grid case: every set group identical
 #    (h5diff, value for value) to the serial build's file, root attributes
