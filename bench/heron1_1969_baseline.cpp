@@ -30,7 +30,7 @@ Jet SF(const AzimuthSeries& series, double psi, double omega, int kk) {
 // The main loop's body at one source time: every quantity synthesised
 // (positions with kx harmonics, forces with kf), then shaft -> flight path
 // (eq. 4, phi' = atan(cos theta tan phi)) -> fixed axes (eq. 5), with the
-// corrected signs of EQUATIONS.md. Returns position, velocity, acceleration,
+// corrected signs of docs/EQUATIONS.md. Returns position, velocity, acceleration,
 // force on the air and its rate in the fixed axes.
 struct State {
   double y[3], v[3], a[3], l[3], ld[3];
@@ -73,7 +73,7 @@ State Synthesise(const Rotor& rotor, const Heron1Station& st, double psi_b, doub
 
 double Dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-// Eq. (1) + (2), compact dipole (EQUATIONS.md, "Acoustic pressure").
+// Eq. (1) + (2), compact dipole (docs/EQUATIONS.md, "Acoustic pressure").
 double Pressure(const double rv[3], double r, const State& s, double c) {
   const double n[3] = {rv[0] / r, rv[1] / r, rv[2] / r};
   const double Mr = Dot(n, s.v) / c, M2 = Dot(s.v, s.v) / (c * c);
@@ -86,7 +86,7 @@ double Pressure(const double rv[3], double r, const State& s, double c) {
 }
 
 // List items 8-11 with c^2 - V^2: the hub's propagation time to the nominal
-// observer, and the physical M0 toward it (EQUATIONS.md, "Doppler").
+// observer, and the physical M0 toward it (docs/EQUATIONS.md, "Doppler").
 void RetardedHub(const Rotor& rotor, const Vec3& x0, double c, double& tau0, double& m0) {
   const double* V = rotor.hub_velocity.data();
   double xbar[3];

@@ -1,18 +1,19 @@
 // BASELINE ONLY -- not part of the library, never used by `heron`.
 //
 // A straightforward transcription of the 1969 HERON 1 Phase II algorithm
-// (USAAVLABS TR 68-61, report 3.2.2, the listing's main loop and function
-// SF), kept as the reference point of the benchmarks: for every observer
-// time, blade and station, the retarded time is found by the listing's
-// fixed-point iteration tau <- |x_o(t) - y(t - tau)| / c admitting 1, 3, 10,
-// 20 ... position harmonics, and EVERY quantity (x', y', z', F_x', F_y',
-// F_z' with their first and second time derivatives) is re-synthesised from
-// its Fourier series at EVERY iteration, each harmonic's cos(k psi) and
-// sin(k psi) by a library call, as SF does. No tables, no recurrences, no
-// precomputed rotations. Only the geometry and the Doppler frequency are the
-// corrected ones (EQUATIONS.md), exactly as heron1 mode without
-// --as-printed, so that it gives the same C_k, S_k as heron1 mode (checked to
-// 1e-9 relative by tests/physics/heron1_baseline_test.cpp).
+// (HERON 1 report, Wyle Laboratories, USAAVLABS TR 68-61, section 3.2.2: the
+// listing's main loop and function SF), kept as the reference point of the
+// benchmarks: for every observer time, blade and station, the retarded time
+// is found by the listing's fixed-point iteration
+// tau <- |x_o(t) - y(t - tau)| / c admitting 1, 3, 10, 20 ... position
+// harmonics, and EVERY quantity (x', y', z', F_x', F_y', F_z' with their
+// first and second time derivatives) is re-synthesised from its Fourier
+// series at EVERY iteration, each harmonic's cos(k psi) and sin(k psi) by a
+// library call, as SF does. No tables, no recurrences, no precomputed
+// rotations. Only the geometry and the Doppler frequency are the corrected
+// ones (docs/EQUATIONS.md), exactly as heron1 mode without --as-printed, so
+// that it gives the same C_k, S_k as heron1 mode (checked to 1e-9 relative
+// by tests/physics/heron1_baseline_test.cpp).
 #pragma once
 
 #include <vector>

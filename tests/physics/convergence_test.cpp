@@ -1,5 +1,5 @@
 // Exact mode is converged in its sample count, and heron1 mode (the 1969
-// discretisation) differs from it by the amount EQUATIONS.md explains.
+// discretisation) differs from it by the amount docs/EQUATIONS.md explains.
 //
 // Tolerances:
 // - 0.001 dB between N = 256 and 2N = 512 source-time samples per
@@ -7,7 +7,7 @@
 //   smooth integrand converges spectrally; 0.001 dB is exact mode's own
 //   convergence criterion (footprint.cpp), so a fixed N = 256 must meet it.
 // - heron1 vs exact below 1.5 dB for k = 1..4 at both sample observers:
-//   EQUATIONS.md, "The published sample and the 1969 discretisation": the
+//   docs/EQUATIONS.md, "The published sample and the 1969 discretisation": the
 //   9-sample history (M / B = 36 / 4) aliases harmonics 3 and 4 by up to
 //   about 1 dB; with KX = KF = 11 the Phase I truncation and the 1e-5 s
 //   retarded-time tolerance are far smaller. For k = 1, 2 the bound is the

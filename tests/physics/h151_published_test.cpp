@@ -2,7 +2,7 @@
 // field points), read from tests/data/h151.published.json, against heron1
 // mode on tests/data/h151.deck.
 //
-// Tolerances and why (EQUATIONS.md, "The published sample and the 1969
+// Tolerances and why (docs/EQUATIONS.md, "The published sample and the 1969
 // discretisation" and "Doppler"):
 // - retarded hub: 1e-4 ft. It is closed-form (list items 8-14 with
 //   c^2 - V^2), printed to 7 decimals; 1e-4 ft allows for the print's
@@ -13,13 +13,13 @@
 //   own k = 2..4 values are exact multiples of 15.1038167): we must give
 //   15.1038167 and the print must differ from it by exactly that digit.
 // - levels, with --as-printed (the equation list's flap-inboard geometry and
-//   M0_1969 emulated): 0.35 dB for k = 1, 2 (EQUATIONS.md: emulating the two
+//   M0_1969 emulated): 0.35 dB for k = 1, 2 (docs/EQUATIONS.md: emulating the two
 //   defects brings k = 1, 2 within about 0.3 dB) and 1.5 dB for k = 3, 4
 //   (a residual of up to about 1.1 dB is unexplained). Levels are compared as
 //   the print defines them, 20 log10(P [lb/ft^2]) + 124.58 (our SI level
 //   re 20 uPa is 0.008 dB lower for the same amplitude).
 // - plain heron1 mode gives the physical frequencies
-//   f = B Omega / 2 pi / (1 - M0): 13.979 Hz and 14.054 Hz (EQUATIONS.md,
+//   f = B Omega / 2 pi / (1 - M0): 13.979 Hz and 14.054 Hz (docs/EQUATIONS.md,
 //   given to 3 decimals: 5e-4 Hz), computed here from the deck by an
 //   independent solution of the retarded hub.
 #include <gtest/gtest.h>
@@ -171,7 +171,7 @@ Json ReadPublished() {
 // ---- The sample. ----
 
 constexpr double kPrintOffsetDb = 124.58;  // the report's constant, lb/ft^2 peak -> dB rms
-constexpr double kCorrectedFirstFrequency = 15.1038167;  // EQUATIONS.md, "Doppler"
+constexpr double kCorrectedFirstFrequency = 15.1038167;  // docs/EQUATIONS.md, "Doppler"
 
 // A level as the print defines it: 20 log10(P [lb/ft^2]) + 124.58.
 double PrintLevel(double amplitude_pa) {
@@ -340,7 +340,7 @@ double PhysicalFrequency(const RotorCase& rc, std::size_t j, int k) {
 
 TEST_F(Fixture, PlainHeron1GivesPhysicalFrequencies) {
   const RotorSpectra& s = heron1.rotors[0];
-  const double expected_hz[2] = {13.979, 14.054};  // EQUATIONS.md, to 3 decimals
+  const double expected_hz[2] = {13.979, 14.054};  // docs/EQUATIONS.md, to 3 decimals
   EXPECT_NEAR(rc.rotors[0].BladePassageFrequencyHz(), 4.0 * 217.0 / 60.0, 1e-12)
       << "blade-passage frequency B rpm / 60";
   for (std::size_t j = 0; j < 2; ++j) {

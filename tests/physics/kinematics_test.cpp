@@ -11,7 +11,7 @@
 // or missing derivative term (those are O(1e-3) or larger: the smallest
 // inputs here, e.g. the roll rate, change velocities by > 1e-3 relative).
 //
-// Geometry (EQUATIONS.md, "Axes" and "Blade geometry"): with no flap, lag or
+// Geometry (docs/EQUATIONS.md, "Axes" and "Blade geometry"): with no flap, lag or
 // deflection the station is at distance r in the x'y' plane and blade 0 at
 // psi = 0 points along -x'; the flap-inboard geometry with e_f = e_l puts the
 // station at e_f + (r - e_f) cos(beta) in plane, while the 1969 equation
@@ -182,7 +182,7 @@ TEST(Kinematics, FlapInboardGeometryCorrectAndAsPrinted) {
       << "flap up (beta > 0) lifts the station by (r - e_f) sin beta against +z' (down)";
   EXPECT_NEAR(printed.x[2].v, correct.x[2].v, 1e-12) << "z' is printed correctly";
   // The emulated defect moves the loads (2 e_l + e_f) cos beta = 2.95 m outward here
-  // (EQUATIONS.md: "about 3 ft further out" for e_f = e_l = 1 ft).
+  // (docs/EQUATIONS.md: "about 3 ft further out" for e_f = e_l = 1 ft).
   EXPECT_NEAR(std::hypot(printed.x[0].v, printed.x[1].v) -
                   std::hypot(correct.x[0].v, correct.x[1].v),
               (2 * el + ef) * std::cos(beta), 1e-12);
