@@ -41,30 +41,45 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 
 # Explicit list (no GLOB): a new stage of the pipeline is a visible change.
+# In the order of the data flow (docs/ARCHITECTURE.md).
 add_library(heron_core STATIC
+  # case (input)
   src/error.cpp
   src/azimuth_series.cpp
+  src/observers.cpp
   src/rotor_case.cpp
   src/deck_reader.cpp
   src/config_reader.cpp
+  src/georeference.cpp
+  src/options.cpp
+  # phase one
   src/kinematics.cpp
   src/coefficients.cpp
   src/source_table.cpp
+  src/phase_one.cpp
+  # per-observer evaluator and its kernels
   src/acoustics.cpp
-  src/spectrum.cpp
-  src/footprint.cpp
+  src/evaluator.cpp
+  src/diagnostics.cpp
+  src/groups.cpp
+  # scheduler and the run
+  src/scheduler.cpp
+  src/run.cpp
+  src/memory.cpp
+  # levels
+  src/levels.cpp
+  # sinks
   src/output_file.cpp
-  src/csv_writer.cpp
-  src/hdf5_writer.cpp
+  src/hdf5_sink.cpp
+  src/csv_sink.cpp
   src/report.cpp
-  src/georeference.cpp
-  src/export.cpp
+  src/sinks.cpp
   src/version.cpp
+  # drivers beside `heron run`
+  src/sweep.cpp
+  src/export.cpp
 )
 add_library(heron::core ALIAS heron_core)
-# `heron sweep`, serial and MPI; its header carries the CLI11 options.
-target_sources(heron_core PRIVATE src/sweep.cpp)
-target_link_libraries(heron_core PRIVATE CLI11::CLI11)
 # HERON_MPI: the distributed driver (mpirun heron run/sweep), on parallel HDF5.
 if(HERON_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
@@ -72,13 +87,14 @@ if(HERON_MPI)
     message(FATAL_ERROR "HERON_MPI=ON needs parallel HDF5 (Debian: libhdf5-openmpi-dev); "
                         "found a serial one via ${HDF5_C_COMPILER_EXECUTABLE}")
   endif()
-  target_sources(heron_core PRIVATE src/mpi_run.cpp)
+  target_sources(heron_core PRIVATE src/mpi/session.cpp src/mpi/agree.cpp src/mpi/exchange.cpp
+                                    src/mpi/distributed_run.cpp)
   # The C API only: OpenMPI's mpi.h would otherwise pull in its deprecated C++
   # bindings, which MPI::MPI_C does not link.
   target_compile_definitions(heron_core PUBLIC HERON_WITH_MPI OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
   target_link_libraries(heron_core PUBLIC MPI::MPI_C)
 endif()
-target_include_directories(heron_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(heron_core PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(heron_core PUBLIC cxx_std_20)
 # hdf5::hdf5_hl is linked explicitly: FindHDF5 does not make it pull in
 # hdf5::hdf5 (Kitware issue 24206).
@@ -125,8 +141,10 @@ foreach(level IN LISTS HERON_SIMD_LEVELS)
   target_compile_definitions(heron_core PRIVATE HERON_SIMD_HAVE_${upper})
 endforeach()
 
-add_executable(heron src/main.cpp)
+# The command line: CLI11 lives only here.
+add_executable(heron src/cli/main.cpp src/cli/run_command.cpp src/cli/sweep_command.cpp)
 target_link_libraries(heron PRIVATE heron::core heron_warnings CLI11::CLI11)
+target_include_directories(heron PRIVATE ${PROJECT_SOURCE_DIR}/src)
 install(TARGETS heron)
 
 if(HERON_BUILD_TESTS)

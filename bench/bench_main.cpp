@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "heron/acoustics.hpp"
-#include "heron/footprint.hpp"
+#include "heron/run.hpp"
 
 int main(int argc, char** argv) {
   // As `heron run` does: iterations reuse the pages of the previous one.

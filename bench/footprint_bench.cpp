@@ -17,7 +17,7 @@
 
 #include "bench_cases.hpp"
 #include "heron/coefficients.hpp"
-#include "heron/footprint.hpp"
+#include "heron/run.hpp"
 #include "heron/source_table.hpp"
 #include "heron1_1969_baseline.hpp"
 

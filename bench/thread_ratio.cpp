@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "bench_cases.hpp"
-#include "heron/footprint.hpp"
+#include "heron/run.hpp"
 
 int main(int argc, char** argv) {
   heron::RetainFreedMemory();

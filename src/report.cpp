@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "heron/sinks.hpp"
 #include "heron/units.hpp"
-#include "heron/writers.hpp"
 
 namespace heron {
 namespace {
@@ -62,7 +62,8 @@ void PrintGeometry(std::ostream& out, int index, const Rotor& rotor) {
         rotor.heron1.K2, static_cast<int>(rotor.form));
 }
 
-void PrintSpectra(std::ostream& out, const RotorCase& rotor_case, const RotorSpectra& s) {
+void PrintSpectra(std::ostream& out, const RotorCase& rotor_case, const RotorSpectra& s,
+                  const SourceLevels& levels) {
   std::ostringstream members;
   for (std::size_t i = 0; i < s.members.size(); ++i) {
     members << (i > 0 ? ", " : "") << s.members[i] + 1;
@@ -81,14 +82,13 @@ void PrintSpectra(std::ostream& out, const RotorCase& rotor_case, const RotorSpe
     for (int k = 1; k <= s.num_harmonics; ++k) {
       const std::size_t i = j * s.num_harmonics + (k - 1);
       Print(out, "  %5d %12.5g %14.6e %14.6e %10.2f\n", k, s.frequency_hz[i], s.p_cos_pa[i],
-            s.p_sin_pa[i], s.SplDb(static_cast<int>(j), k));
+            s.p_sin_pa[i], levels.spl_db[i]);
     }
   }
 }
 
-}  // namespace
-
-void WriteReport(const RotorCase& rotor_case, const Footprint& footprint, std::ostream& out) {
+void PrintReport(const RotorCase& rotor_case, const Footprint& footprint, const BlockLevels& levels,
+                 std::ostream& out) {
   // Checked before the first line, so a bad result never gives half a report.
   const std::size_t J = rotor_case.observers.size();
   for (const auto* list : {&footprint.rotors, &footprint.groups}) {
@@ -122,9 +122,34 @@ void WriteReport(const RotorCase& rotor_case, const Footprint& footprint, std::o
   for (std::size_t i = 0; i < rotor_case.rotors.size(); ++i) {
     PrintGeometry(out, static_cast<int>(i), rotor_case.rotors[i]);
   }
-  for (const auto& s : footprint.rotors) PrintSpectra(out, rotor_case, s);
-  for (const auto& s : footprint.groups) PrintSpectra(out, rotor_case, s);
+  std::size_t index = 0;
+  for (const auto& s : footprint.rotors) PrintSpectra(out, rotor_case, s, levels.sources[index++]);
+  for (const auto& s : footprint.groups) PrintSpectra(out, rotor_case, s, levels.sources[index++]);
   Print(out, "\n%sconvergence: %s\n", rule, footprint.convergence.criterion.c_str());
+}
+
+}  // namespace
+
+void WriteReport(const RotorCase& rotor_case, const Footprint& footprint, std::ostream& out) {
+  PrintReport(rotor_case, footprint, ComputeLevels(footprint), out);
+}
+
+ReportSink::ReportSink(const RotorCase& rotor_case, std::ostream& out) : rotor_case_(rotor_case), out_(out) {}
+
+bool ReportSink::Wants(const ObserverSet& /*set*/, bool plain) const { return plain; }
+
+void ReportSink::WriteBlock(const BlockView& block) {
+  points_ = block.spectra;
+  levels_ = block.levels;
+}
+
+void ReportSink::Finish(const ConvergenceSummary& convergence) {
+  if (rotor_case_.observers.empty()) {
+    out_ << "heron: the report lists the plain observer list; this case has only observer sets\n";
+    return;
+  }
+  points_.convergence = convergence;
+  PrintReport(rotor_case_, points_, levels_, out_);
 }
 
 }  // namespace heron

@@ -122,35 +122,4 @@ void ValidateForHeron1(const RotorCase& rotor_case) {
   errors.ThrowIfAny();
 }
 
-const char* ToString(ObserverSetKind kind) {
-  switch (kind) {
-    case ObserverSetKind::kList: return "list";
-    case ObserverSetKind::kGrid: return "grid";
-    case ObserverSetKind::kSphere: return "sphere";
-  }
-  return "list";
-}
-
-std::size_t ObserverSet::size() const {
-  switch (kind) {
-    case ObserverSetKind::kList: return points.size();
-    case ObserverSetKind::kGrid: return x.size() * y.size();
-    case ObserverSetKind::kSphere: return azimuth.size() * elevation.size();
-  }
-  return 0;
-}
-
-Vec3 ObserverSet::Position(std::size_t i) const {
-  switch (kind) {
-    case ObserverSetKind::kList: return points[i];
-    case ObserverSetKind::kGrid: return {x[i % x.size()], y[i / x.size()], z};
-    case ObserverSetKind::kSphere: {
-      const double az = azimuth[i % azimuth.size()], el = elevation[i / azimuth.size()];
-      return {centre[0] + radius * std::cos(el) * std::cos(az),
-              centre[1] + radius * std::cos(el) * std::sin(az), centre[2] + radius * std::sin(el)};
-    }
-  }
-  return {};
-}
-
 }  // namespace heron

@@ -1,5 +1,5 @@
 #include "heron/source_table.hpp"
-#include "heron/tsan_sync.hpp"
+#include "tsan_sync.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -27,20 +27,19 @@
 #include "heron/error.hpp"
 #include "heron/output_file.hpp"
 #include "heron/rotor_case.hpp"
-#include "heron/writers.hpp"
+#include "heron/run.hpp"
+#include "heron/sinks.hpp"
 
 #ifdef HERON_WITH_MPI
 #include <mpi.h>
 
-#include "heron/mpi_run.hpp"
+#include "mpi/agree.hpp"
 #endif
 
 namespace heron {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The serial `heron run` blocks (src/main.cpp): the same observers per block.
 
 struct SweepCase {
   std::string path;  // as opened (LIST's directory joined)
@@ -97,38 +96,7 @@ std::vector<SweepCase> ReadSweepList(const std::string& list_path) {
   return cases;
 }
 
-// One case into `writer`, block by block, exactly as `heron run` does.
-ConvergenceSummary EvaluateCase(const RotorCase& rc, const RunOptions& options, Hdf5FootprintWriter& writer,
-                                std::size_t& observers) {
-  const auto phase_one = ComputePhaseOne(rc, options);
-  std::vector<ObserverSet> sets;
-  if (!rc.observers.empty()) sets.push_back(PointsSet(rc));
-  for (const ObserverSet& set : rc.observer_sets) sets.push_back(set);
-  ConvergenceSummary convergence;
-  std::vector<Vec3> positions;
-  for (std::size_t s = 0; s < sets.size(); ++s) {
-    const ObserverSet& set = sets[s];
-    const bool plain = s == 0 && !rc.observers.empty();
-    writer.BeginSet(set);
-    const std::size_t n = set.size();
-    const std::size_t step = BlockStep(set);
-    for (std::size_t first = 0; first < n; first += step) {
-      const std::size_t count = std::min(step, n - first);
-      positions.resize(count);
-      for (std::size_t j = 0; j < count; ++j) positions[j] = set.Position(first + j);
-      const Footprint block =
-          EvaluateObservers(rc, *phase_one, positions,
-                           [&](std::size_t j) { return NameObserver(rc, set, plain, first + j); });
-      MergeConvergence(convergence, block.convergence, options.mode);
-      writer.WriteBlock(first, block);
-      observers += count;
-    }
-  }
-  writer.Finish(convergence);
-  return convergence;
-}
-
-// --- Copying a case file into a group of the sweep file -------------------
+// Copying a case file into a group of the sweep file.
 // H5Ocopy copies the raw (compressed) chunks and the attributes, but not the
 // object references inside the vlen attributes of dimension scales
 // (DIMENSION_LIST, REFERENCE_LIST): those come out dangling. They are
@@ -262,7 +230,9 @@ void MergeCases(const std::string& target, const std::string& list_path, const s
 
 }  // namespace
 
-int RunSweep(SweepArguments& args, const std::string& history) {
+int RunSweep(const SweepRequest& request) {
+  SweepRequest args = request;
+  const std::string& history = args.history;
   const auto start = std::chrono::steady_clock::now();
   int rank = 0, ranks = 1;
 #ifdef HERON_WITH_MPI
@@ -276,9 +246,10 @@ int RunSweep(SweepArguments& args, const std::string& history) {
     if (rank == 0) std::cerr << "heron: error: " << f.message << "\n";
     return f.code;
   };
-  FromString(args.mode, args.options.mode);
-  if (args.options.as_printed && args.options.mode != Mode::kHeron1) {
-    return fail({2, "--as-printed is only valid with --mode heron1 (it emulates the 1969 program)"});
+  try {
+    args.options.Validate();
+  } catch (const OptionError& e) {
+    return fail({2, e.what()});
   }
   if (args.hdf5_path.empty()) args.hdf5_path = fs::path(args.list_path).stem().string() + ".h5";
 
@@ -323,7 +294,6 @@ int RunSweep(SweepArguments& args, const std::string& history) {
 
   const ThreadScope threads(args.options.threads);
   std::size_t observers = 0;
-  double evaluated_s = 0.0;
   // Rounds of `ranks` cases: case i on rank i mod P; the ranks agree after
   // each round, so one bad case stops the sweep with one message.
   for (std::size_t round = 0; round * ranks < cases.size(); ++round) {
@@ -332,12 +302,14 @@ int RunSweep(SweepArguments& args, const std::string& history) {
       if (i >= cases.size()) return;
       const auto t0 = std::chrono::steady_clock::now();
       const RotorCase rc = ReadCase(cases[i].path);
-      Hdf5FootprintWriter writer(files[i], rc, args.options.mode, args.options.as_printed, history);
-      std::size_t n = 0;
-      const ConvergenceSummary c = EvaluateCase(rc, args.options, writer, n);
+      Hdf5Sink writer(files[i], rc, args.options, history, Hdf5Options{args.compression, nullptr});
+      Sink* sinks[] = {&writer};
+      Summary summary;
+      RunCase(rc, args.options, sinks, &summary);
+      const ConvergenceSummary& c = summary.convergence;
+      const std::size_t n = summary.observers;
       observers += n;
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      evaluated_s += s;
       if (!args.quiet) {
         std::fprintf(stderr, "heron: sweep: case %zu/%zu %s: %zu observers, %.3f s%s%s\n", i + 1, cases.size(),
                      cases[i].name.c_str(), n, s, ranks > 1 ? ", rank " : "",
@@ -366,7 +338,6 @@ int RunSweep(SweepArguments& args, const std::string& history) {
     std::fprintf(stderr, "heron: sweep: %zu cases, %llu observers, %d rank(s) x %d threads, total %.3f s -> %s\n",
                  cases.size(), total, ranks, threads.threads(), s, args.hdf5_path.c_str());
   }
-  (void)evaluated_s;
   return 0;
 }
 

@@ -1,4 +1,4 @@
-#include "heron/writers.hpp"
+#include "heron/sinks.hpp"
 
 namespace heron {
 

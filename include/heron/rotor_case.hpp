@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "heron/georeference.hpp"
+#include "heron/observers.hpp"
 
 namespace heron {
 
-using Vec3 = std::array<double, 3>;
 inline constexpr double kHalfPi = 1.57079632679489661923;
 
 // A periodic function of blade azimuth psi (rad):
@@ -87,33 +87,6 @@ struct Rotor {
   double StationRadius(int n) const { return radius * stations[n].r_over_R; }  // m
 };
 
-struct Observer {
-  Vec3 position{};      // nominal position X_0, Y_0, Z_0 in fixed axes, m
-  std::string origin;   // where it was defined, for messages
-};
-
-// A named set of observers beyond the plain list: a ground grid, a
-// (hemi)sphere around a point, or a list. Positions are generated on demand so
-// that a million-point grid costs no memory until it is evaluated.
-enum class ObserverSetKind { kList, kGrid, kSphere };
-const char* ToString(ObserverSetKind kind);
-
-struct ObserverSet {
-  std::string name;
-  std::string origin;  // where it was defined, for messages
-  ObserverSetKind kind = ObserverSetKind::kList;
-  std::vector<Vec3> points;          // list: positions, m
-  std::vector<double> x, y;          // grid: axes, m; points are row-major (y, x)
-  double z = 0.0;                    // grid: height, m
-  Vec3 centre{};                     // sphere: centre, m
-  double radius = 0.0;               // sphere: radius, m
-  std::vector<double> azimuth;       // sphere: rad, from +X toward +Y
-  std::vector<double> elevation;     // sphere: rad, up positive; points row-major (elevation, azimuth)
-
-  std::size_t size() const;
-  Vec3 Position(std::size_t i) const;
-};
-
 struct RotorCase {
   std::string title;
   std::string source_name;   // file name as given
@@ -127,9 +100,6 @@ struct RotorCase {
   std::optional<Georeference> georeference;  // map projection of the fixed axes
   std::string georeference_origin;           // where it was given, for messages
 };
-
-// Largest number of observers one set may hold (a 10^4 x 10^4 grid).
-inline constexpr std::size_t kMaxObserversPerSet = 100'000'000;
 
 // Checks what every mode needs (positive c0, R, Omega, whole blade count,
 // r/R in (0, 1], finite values); readers call it. Throws InputError listing

@@ -25,7 +25,7 @@
 
 #include "heron/error.hpp"
 #include "heron/export.hpp"
-#include "heron/export_cli.hpp"
+#include "cli/export_cli.hpp"
 #include "heron/georeference.hpp"
 
 namespace {

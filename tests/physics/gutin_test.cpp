@@ -27,7 +27,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "heron/footprint.hpp"
+#include "heron/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

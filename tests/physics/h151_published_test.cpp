@@ -36,7 +36,7 @@
 #include <vector>
 
 #include "heron/deck_reader.hpp"
-#include "heron/footprint.hpp"
+#include "heron/run.hpp"
 #include "heron/units.hpp"
 #include "test_cases.hpp"
 

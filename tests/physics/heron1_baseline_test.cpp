@@ -19,7 +19,7 @@
 
 #include "../../bench/heron1_1969_baseline.cpp"
 #include "heron/deck_reader.hpp"
-#include "heron/footprint.hpp"
+#include "heron/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

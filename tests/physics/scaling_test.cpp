@@ -20,7 +20,7 @@
 #include <cmath>
 
 #include "heron/deck_reader.hpp"
-#include "heron/footprint.hpp"
+#include "heron/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

@@ -14,7 +14,7 @@
 
 #include "heron/acoustics.hpp"
 #include "heron/deck_reader.hpp"
-#include "heron/footprint.hpp"
+#include "heron/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

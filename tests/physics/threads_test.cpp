@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "heron/deck_reader.hpp"
-#include "heron/footprint.hpp"
+#include "heron/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

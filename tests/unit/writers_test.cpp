@@ -1,7 +1,7 @@
 // Writers on a small hand-made result (no engine): layout, values, units,
 // and that a failed write leaves neither a temporary nor a changed target.
 
-#include "heron/writers.hpp"
+#include "heron/sinks.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "heron/footprint.hpp"
+#include "heron/run.hpp"
 #include "heron/rotor_case.hpp"
 
 namespace heron {

@@ -1,7 +1,7 @@
-// Distributed `heron run` (issue 6): MPI over observer blocks, TBB inside each
-// rank, one HDF5 file written collectively with parallel HDF5. Built only with
-// -DHERON_MPI=ON (which defines HERON_WITH_MPI); the serial build never
-// includes this header.
+// Distributed `heron run`: MPI over observer blocks, oneTBB inside each rank,
+// one HDF5 file written collectively with parallel HDF5. Built only with
+// -DHERON_MPI=ON (which defines HERON_WITH_MPI). It is RunCase (heron/run.hpp)
+// with a distributed BlockScheduler and sinks that agree across ranks.
 //
 // Phase I is computed on every rank: every rank reads and validates the same
 // case file and runs the same deterministic code on the same inputs, so the
@@ -29,7 +29,7 @@
 // which rank computed a task: the file is the same for either schedule and
 // any number of ranks.
 //
-// --csv and --report: at each epoch's end the tasks' results are gathered to
+// --csv and --report: at each epoch's end the ranks' slabs are gathered to
 // rank 0 (MPI_Gatherv), which assembles the serial run's block and writes its
 // CSV rows, so the CSV is byte for byte the serial one; memory stays bounded
 // by one epoch. The report (the plain observer list) is printed by rank 0.
@@ -43,30 +43,12 @@
 
 #include <string>
 
-#include <mpi.h>
-
 #include "heron/error.hpp"
-
-#include "heron/footprint.hpp"
-#include "heron/writers.hpp"
+#include "heron/options.hpp"
+#include "heron/run.hpp"
+#include "heron/sinks.hpp"
 
 namespace heron::mpi {
-
-// MPI_Init_thread (FUNNELED: only the main thread calls MPI; TBB workers
-// never do) for the life of main(), MPI_Finalize after.
-class Session {
- public:
-  Session(int& argc, char**& argv);
-  ~Session();
-  Session(const Session&) = delete;
-  Session& operator=(const Session&) = delete;
-  int rank() const { return rank_; }
-  int size() const { return size_; }
-
- private:
-  int rank_ = 0;
-  int size_ = 1;
-};
 
 // How observer tasks are handed to the ranks (see above).
 enum class Schedule { kDynamic, kStatic };
@@ -83,20 +65,15 @@ struct RunRequest {
   int compression = kDefaultHdf5Compression;  // deflate level of the HDF5 output, 0 = none
 };
 
-// `heron run` on every rank of MPI_COMM_WORLD (collective). Prints errors and
-// the summary once (rank 0); returns the exit status, the same on every rank:
-// 0, 1 (I/O or other failure) or 2 (input rejected).
-int RunDistributed(const RunRequest& request);
+struct RunResult {
+  Failure failure;             // agreed by every rank
+  bool root = false;           // this is rank 0, which prints
+  Summary summary;             // the run's, with the convergence over every rank
+  std::string summary_line;    // rank 0: the summary with the ranks' shares and timings
+};
 
-// The failure of the lowest-numbered failing rank, agreed by every rank
-// (collective; code 0: no rank failed).
-Failure Agree(MPI_Comm comm, const Failure& mine);
-
-// The communicator Hdf5FootprintWriter opens its files on (MPI-IO, collective
-// metadata and transfers); MPI_COMM_NULL (the default): an ordinary serial
-// file. Set it only around writers that every rank of `comm` drives with the
-// same calls.
-void SetWriterCommunicator(MPI_Comm comm);
-MPI_Comm WriterCommunicator();
+// `heron run` on every rank of MPI_COMM_WORLD (collective). The result is
+// the same on every rank; only rank 0 prints.
+RunResult RunDistributed(const RunRequest& request);
 
 }  // namespace heron::mpi

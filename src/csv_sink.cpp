@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "heron/output_file.hpp"
-#include "heron/writers.hpp"
+#include "heron/sinks.hpp"
 
 namespace heron {
 namespace {
@@ -31,7 +31,7 @@ void Check(bool ok, const std::string& path) {
 
 // Rows of one block: observers first + 1 .. first + J of the run.
 void WriteSpectra(std::FILE* f, std::span<const Vec3> positions, std::size_t first,
-                  const RotorSpectra& s, const std::string& path) {
+                  const RotorSpectra& s, const SourceLevels& levels, const std::string& path) {
   const std::size_t J = positions.size();
   const std::size_t K = static_cast<std::size_t>(s.num_harmonics);
   for (std::size_t j = 0; j < J; ++j) {
@@ -41,27 +41,28 @@ void WriteSpectra(std::FILE* f, std::span<const Vec3> positions, std::size_t fir
       // %.17g: every double survives the round trip through text.
       const int n = std::fprintf(f, "%s,%zu,%.17g,%.17g,%.17g,%zu,%.17g,%.17g,%.17g,%.17g\n",
                                  s.label.c_str(), first + j + 1, x[0], x[1], x[2], k,
-                                 s.frequency_hz[i], s.p_cos_pa[i], s.p_sin_pa[i],
-                                 s.SplDb(static_cast<int>(j), static_cast<int>(k)));
+                                 s.frequency_hz[i], s.p_cos_pa[i], s.p_sin_pa[i], levels.spl_db[i]);
       Check(n >= 0, path);
     }
   }
 }
 
-// Issue 5: no NaN or Inf ever reaches an output file. The engine rejects
+// No NaN or Inf ever reaches an output file. The engine rejects
 // non-finite results with the observer named; this is the last line of
 // defence, run before a block is written, so a refusal leaves nothing.
 // The one non-finite value a valid case can produce is the level of an
 // exactly zero harmonic (20 log10 0 = -inf), e.g. a rotor with no load.
-void CheckFinite(std::size_t J, std::size_t first, const RotorSpectra& s, const std::string& path) {
+void CheckFinite(std::size_t J, std::size_t first, const RotorSpectra& s, const SourceLevels& levels,
+                 const std::string& path) {
   const std::size_t K = static_cast<std::size_t>(s.num_harmonics);
-  if (s.frequency_hz.size() != J * K || s.p_cos_pa.size() != J * K || s.p_sin_pa.size() != J * K) {
+  if (s.frequency_hz.size() != J * K || s.p_cos_pa.size() != J * K || s.p_sin_pa.size() != J * K ||
+      levels.spl_db.size() != J * K) {
     Fail(path, "rotor " + s.label + ": spectra are not observers x harmonics");
   }
   for (std::size_t j = 0; j < J; ++j) {
     for (std::size_t k = 1; k <= K; ++k) {
       const std::size_t i = j * K + (k - 1);
-      const double spl = s.SplDb(static_cast<int>(j), static_cast<int>(k));
+      const double spl = levels.spl_db[i];
       const struct {
         const char* name;
         double value;
@@ -85,7 +86,7 @@ void CheckFinite(std::size_t J, std::size_t first, const RotorSpectra& s, const 
 
 }  // namespace
 
-struct CsvFootprintWriter::State {
+struct CsvSink::State {
   std::string path;
   AtomicOutputFile out;
   std::FILE* f = nullptr;
@@ -95,7 +96,7 @@ struct CsvFootprintWriter::State {
   }
 };
 
-CsvFootprintWriter::CsvFootprintWriter(const std::string& path)
+CsvSink::CsvSink(const std::string& path)
     : state_(std::make_unique<State>(path)) {
   // Written beside the target, then renamed (AtomicOutputFile): a reader
   // never sees half a file, an existing target survives a failure, and an
@@ -105,18 +106,23 @@ CsvFootprintWriter::CsvFootprintWriter(const std::string& path)
   Check(std::fputs(kHeader, state_->f) >= 0, path);
 }
 
-CsvFootprintWriter::~CsvFootprintWriter() = default;
+CsvSink::~CsvSink() = default;
 
-void CsvFootprintWriter::WriteBlock(std::span<const Vec3> positions, std::size_t first,
-                                    const Footprint& block) {
+void CsvSink::WriteBlock(const BlockView& block) {
   const std::string& path = state_->path;
-  for (const auto& s : block.rotors) CheckFinite(positions.size(), first, s, path);
-  for (const auto& s : block.groups) CheckFinite(positions.size(), first, s, path);
-  for (const auto& s : block.rotors) WriteSpectra(state_->f, positions, first, s, path);
-  for (const auto& s : block.groups) WriteSpectra(state_->f, positions, first, s, path);
+  const Footprint& f = block.spectra;
+  const std::size_t J = block.positions.size();
+  const std::size_t rotors = f.rotors.size();
+  for (std::size_t i = 0; i < rotors; ++i) CheckFinite(J, block.run_first, f.rotors[i], block.levels.sources[i], path);
+  for (std::size_t i = 0; i < f.groups.size(); ++i)
+    CheckFinite(J, block.run_first, f.groups[i], block.levels.sources[rotors + i], path);
+  for (std::size_t i = 0; i < rotors; ++i)
+    WriteSpectra(state_->f, block.positions, block.run_first, f.rotors[i], block.levels.sources[i], path);
+  for (std::size_t i = 0; i < f.groups.size(); ++i)
+    WriteSpectra(state_->f, block.positions, block.run_first, f.groups[i], block.levels.sources[rotors + i], path);
 }
 
-void CsvFootprintWriter::Finish() {
+void CsvSink::Finish(const ConvergenceSummary& /*convergence*/) {
   State& s = *state_;
   Check(std::fflush(s.f) == 0 && std::ferror(s.f) == 0, s.path);
   // fclose writes what is still buffered: a full disk can show up here too.
@@ -124,14 +130,6 @@ void CsvFootprintWriter::Finish() {
   s.f = nullptr;
   if (closed != 0) Fail(s.path, std::strerror(errno));
   s.out.Commit();
-}
-
-void WriteCsv(const RotorCase& rotor_case, const Footprint& footprint, const std::string& path) {
-  std::vector<Vec3> positions;
-  for (const Observer& o : rotor_case.observers) positions.push_back(o.position);
-  CsvFootprintWriter writer(path);
-  writer.WriteBlock(positions, 0, footprint);
-  writer.Finish();
 }
 
 }  // namespace heron

@@ -15,15 +15,14 @@
 
 #include "heron/georeference.hpp"
 #include "heron/output_file.hpp"
-#include "heron/spectrum.hpp"
+#include "heron/sinks.hpp"
 #include "heron/units.hpp"
-#include "heron/writers.hpp"
 
-#ifdef HERON_WITH_MPI  // --- MPI-IO (issue 6): see include/heron/mpi_run.hpp ---
+#ifdef HERON_WITH_MPI  // MPI-IO: one file written collectively by every rank
 #include <mpi.h>
 
-#include "heron/mpi_run.hpp"
-#endif  // --- end MPI-IO ---
+#include "mpi/parallel_file.hpp"
+#endif
 
 namespace heron {
 namespace {
@@ -31,6 +30,9 @@ namespace {
 // netCDF's default fill value for doubles: marks harmonics a source does not
 // have and levels of exactly zero amplitude.
 constexpr double kFill = 9.969209968386869e36;
+
+// A level as stored: no level (-infinity, heron/levels.hpp) is the fill value.
+double Stored(double level_db) { return std::isfinite(level_db) ? level_db : kFill; }
 
 // Owns one HDF5 identifier and closes it with the matching H5?close.
 class Handle {
@@ -86,7 +88,7 @@ std::string SourceTag(const RotorSpectra& s) {
 
 }  // namespace
 
-struct Hdf5FootprintWriter::State {
+struct Hdf5Sink::State {
   std::string target;
   const RotorCase* rotor_case = nullptr;
   AtomicOutputFile output;
@@ -94,7 +96,8 @@ struct Hdf5FootprintWriter::State {
 
   // The set being written.
   Handle group;
-  ObserverSetKind kind = ObserverSetKind::kList;
+  SetShape shape;
+  bool per_observer_hub = false;  // lists: the retarded hub and its Mach number per observer
   int compression = kDefaultHdf5Compression;
   std::size_t nx = 0, ny = 0, n = 0;  // grid shape, or n observers
   bool created = false;
@@ -102,18 +105,17 @@ struct Hdf5FootprintWriter::State {
   std::vector<std::string> set_names;
   struct Source {
     std::string tag;
-    bool independent = true;  // not a member of a coherent group
     Handle spl, p_cos, p_sin, frequency, oaspl, dba, hub[3], mach;
   };
   std::vector<Source> sources;
   Handle total_oaspl, total_dba;
   Handle x_scale, y_scale, harmonic_scale, observer_scale;
-#ifdef HERON_WITH_MPI  // --- MPI-IO: a file opened on `comm` by every rank alike ---
+#ifdef HERON_WITH_MPI  // a file opened on `comm` by every rank alike
   MPI_Comm comm = MPI_COMM_NULL;  // MPI_COMM_NULL: a serial file
   int rank = 0;
   bool block_write = false;  // in WriteBlock: every rank writes its own block
   Handle dxpl;               // collective transfers
-#endif  // --- end MPI-IO ---
+#endif
 
   explicit State(const std::string& path) : target(path), output(path) {}
 
@@ -151,9 +153,9 @@ struct Hdf5FootprintWriter::State {
     // Chunks of at most 1 x 64 x 256: one harmonic of a map tile.
     std::vector<hsize_t> chunk(dims);
     if (rank >= 1) chunk[rank - 1] = std::min<hsize_t>(dims[rank - 1], rank == 1 ? 16384 : 256);
-    if (rank >= 2) chunk[rank - 2] = std::min<hsize_t>(dims[rank - 2], rank == 2 && !fill ? 64 : 64);
+    if (rank >= 2) chunk[rank - 2] = std::min<hsize_t>(dims[rank - 2], 64);
     if (rank == 3) chunk[0] = 1;
-    if (rank == 2 && kind != ObserverSetKind::kGrid) {
+    if (rank == 2 && !shape.grid) {
       chunk[0] = 1;
       chunk[1] = std::min<hsize_t>(dims[1], 16384);
     }
@@ -182,7 +184,7 @@ struct Hdf5FootprintWriter::State {
              const std::vector<T>& data, const std::string& name) const {
     hsize_t total = 1;
     for (hsize_t c : count) total *= c;
-#ifdef HERON_WITH_MPI  // --- MPI-IO: every rank takes part in every write ---
+#ifdef HERON_WITH_MPI  // every rank takes part in every write
     // Blocks: each rank its own (possibly empty) block. Everything else
     // (coordinates, harmonic numbers) holds the same values on every rank:
     // rank 0 writes them, the others an empty selection.
@@ -197,19 +199,19 @@ struct Hdf5FootprintWriter::State {
       Check(H5Dwrite(set, type, memory_space, file_space, dxpl, &dummy), name);
       return;
     }
-#endif  // --- end MPI-IO ---
+#endif
     if (total == 0) return;
     const Handle file_space(Check(H5Dget_space(set), name), H5Sclose);
     Check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), name);
     const Handle memory_space(
         Check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), name), H5Sclose);
     const hid_t type = std::is_same_v<T, int> ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
-#ifdef HERON_WITH_MPI  // --- MPI-IO: collective transfer; see WriteCollective ---
+#ifdef HERON_WITH_MPI  // a collective transfer
     if (comm != MPI_COMM_NULL) {
       Check(H5Dwrite(set, type, memory_space, file_space, dxpl, data.data()), name);
       return;
     }
-#endif  // --- end MPI-IO ---
+#endif
     Check(H5Dwrite(set, type, memory_space, file_space, H5P_DEFAULT, data.data()), name);
   }
 
@@ -220,7 +222,7 @@ struct Hdf5FootprintWriter::State {
   void AttachSpatial(hid_t set, bool by_harmonic, const std::string& name) const {
     unsigned d = 0;
     if (by_harmonic) Attach(set, harmonic_scale, d++, name);
-    if (kind == ObserverSetKind::kGrid) {
+    if (shape.grid) {
       Attach(set, y_scale, d++, name);
       Attach(set, x_scale, d, name);
     } else {
@@ -230,12 +232,7 @@ struct Hdf5FootprintWriter::State {
   std::vector<hsize_t> Spatial(bool by_harmonic) const {
     std::vector<hsize_t> dims;
     if (by_harmonic) dims.push_back(static_cast<hsize_t>(kmax));
-    if (kind == ObserverSetKind::kGrid) {
-      dims.push_back(ny);
-      dims.push_back(nx);
-    } else {
-      dims.push_back(n);
-    }
+    for (std::size_t d : shape.Dimensions()) dims.push_back(d);
     return dims;
   }
 
@@ -261,16 +258,11 @@ struct Hdf5FootprintWriter::State {
     Write(harmonic_scale, {0}, {static_cast<hsize_t>(kmax)}, harmonics, "harmonic");
     Check(H5DSset_scale(harmonic_scale, "harmonic"), "harmonic scale");
 
-    const bool list = kind != ObserverSetKind::kGrid;
+    const bool list = !shape.grid;
     std::string tags;
     for (const RotorSpectra* s : all) {
       Source src;
       src.tag = SourceTag(*s);
-      if (s->members.size() == 1) {
-        for (const auto& g : block.groups)
-          if (std::find(g.members.begin(), g.members.end(), s->members[0]) != g.members.end())
-            src.independent = false;
-      }
       tags += (tags.empty() ? "" : ",") + src.tag;
       const std::string& t = src.tag;
       StringAttribute(group, (t + "_label").c_str(), s->label);
@@ -295,7 +287,7 @@ struct Hdf5FootprintWriter::State {
         AttachSpatial(*h, false, t);
         DataAttributes(*h, list);
       }
-      if (kind == ObserverSetKind::kList) {
+      if (per_observer_hub) {
         for (int i = 0; i < 3; ++i) {
           src.hub[i] = Create(group, std::string("retarded_hub_") + "xyz"[i] + "_" + t, Spatial(false), "m",
                               std::string("hub ") + "XYZ"[i] + " at the emission time (first member rotor)", true);
@@ -319,9 +311,11 @@ struct Hdf5FootprintWriter::State {
   }
 };
 
-Hdf5FootprintWriter::Hdf5FootprintWriter(const std::string& path, const RotorCase& rotor_case,
-                                         Mode mode, bool as_printed, const std::string& history,
-                                         int compression) {
+Hdf5Sink::Hdf5Sink(const std::string& path, const RotorCase& rotor_case, const RunOptions& options,
+                   const std::string& history, const Hdf5Options& hdf5) {
+  const int compression = hdf5.compression;
+  const Mode mode = options.mode;
+  const bool as_printed = options.as_printed;
   if (compression < 0 || compression > 9) {
     throw std::invalid_argument("HDF5 compression: expected a deflate level 0..9, found " +
                                 std::to_string(compression));
@@ -336,10 +330,11 @@ Hdf5FootprintWriter::Hdf5FootprintWriter(const std::string& path, const RotorCas
   const Handle fapl(s.Check(H5Pcreate(H5P_FILE_ACCESS), "file properties"), H5Pclose);
   s.Check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "file properties");
   std::string create_path = s.output.temp_path();
-#ifdef HERON_WITH_MPI  // --- MPI-IO: one file, rank 0's temporary, opened by every rank ---
-  // Every rank made its own (empty) AtomicOutputFile above, removed again
-  // when the writer goes; rank 0's is the file, committed by rank 0 only.
-  s.comm = mpi::WriterCommunicator();
+#ifdef HERON_WITH_MPI
+  // One file, rank 0's temporary, opened by every rank: every rank made its
+  // own (empty) AtomicOutputFile above, removed again when the sink goes;
+  // rank 0's is the file, committed by rank 0 only.
+  s.comm = hdf5.parallel != nullptr ? hdf5.parallel->comm : MPI_COMM_NULL;
   if (s.comm != MPI_COMM_NULL) {
     MPI_Comm_rank(s.comm, &s.rank);
     int length = static_cast<int>(create_path.size());
@@ -350,7 +345,9 @@ Hdf5FootprintWriter::Hdf5FootprintWriter(const std::string& path, const RotorCas
     s.dxpl = Handle(s.Check(H5Pcreate(H5P_DATASET_XFER), "transfer properties"), H5Pclose);
     s.Check(H5Pset_dxpl_mpio(s.dxpl, H5FD_MPIO_COLLECTIVE), "collective transfers");
   }
-#endif  // --- end MPI-IO ---
+#else
+  if (hdf5.parallel != nullptr) throw std::logic_error("Hdf5Sink: a parallel file needs a build with HERON_MPI");
+#endif
   s.file = Handle(s.Check(H5Fcreate(create_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create"),
                   H5Fclose);
   s.StringAttribute(s.file, "Conventions", "CF-1.8");
@@ -371,12 +368,13 @@ Hdf5FootprintWriter::Hdf5FootprintWriter(const std::string& path, const RotorCas
                     "add the independent sources (groups and rotors in no group) by energy");
 }
 
-Hdf5FootprintWriter::~Hdf5FootprintWriter() = default;
+Hdf5Sink::~Hdf5Sink() = default;
 
-void Hdf5FootprintWriter::BeginSet(const ObserverSet& set) {
+void Hdf5Sink::BeginSet(const ObserverSet& set, bool /*plain*/) {
   State& s = *state_;
   s.CloseSet();
-  s.kind = set.kind;
+  s.shape = Shape(set);
+  s.per_observer_hub = set.kind == ObserverSetKind::kList;
   s.nx = set.x.size();
   s.ny = set.y.size();
   s.n = set.size();
@@ -434,9 +432,7 @@ void Hdf5FootprintWriter::BeginSet(const ObserverSet& set) {
   }
   if (geo) {
     const int zero = 0;
-    const hsize_t one = 1;
     const Handle space(s.Check(H5Screate(H5S_SCALAR), "crs"), H5Sclose);
-    (void)one;
     Handle crs(s.Check(H5Dcreate2(s.group, "crs", H5T_STD_I32LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "crs"),
                H5Dclose);
     s.Check(H5Dwrite(crs, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, &zero), "crs");
@@ -471,16 +467,18 @@ void Hdf5FootprintWriter::BeginSet(const ObserverSet& set) {
   }
 }
 
-void Hdf5FootprintWriter::WriteBlock(std::size_t first, const Footprint& block) {
+void Hdf5Sink::WriteBlock(const BlockView& view) {
   State& s = *state_;
+  const Footprint& block = view.spectra;
+  const std::size_t first = view.first;
   if (!s.created) s.CreateVariables(block);
-#ifdef HERON_WITH_MPI  // --- MPI-IO: from here each rank writes its own block ---
+#ifdef HERON_WITH_MPI  // from here each rank writes its own block
   s.block_write = true;
   struct Reset {
     bool& flag;
     ~Reset() { flag = false; }
   } reset{s.block_write};
-#endif  // --- end MPI-IO ---
+#endif
   const std::size_t count = block.rotors.empty() ? 0 : block.rotors[0].hub_mach.size();
   for (const auto* list : {&block.rotors, &block.groups}) {
     for (const RotorSpectra& r : *list) {
@@ -492,15 +490,15 @@ void Hdf5FootprintWriter::WriteBlock(std::size_t first, const Footprint& block) 
       }
     }
   }
-#ifdef HERON_WITH_MPI  // --- MPI-IO: an empty block still takes part in the collective writes ---
+#ifdef HERON_WITH_MPI  // an empty block still takes part in the collective writes
   if (count == 0 && s.comm == MPI_COMM_NULL) return;
 #else
   if (count == 0) return;
-#endif  // --- end MPI-IO ---
+#endif
   std::vector<hsize_t> start2, count2, start3, count3;
-  if (s.kind == ObserverSetKind::kGrid) {
+  if (s.shape.grid) {
     if (first % s.nx != 0 || count % s.nx != 0)
-      throw std::logic_error("Hdf5FootprintWriter: grid blocks must hold whole rows");
+      throw std::logic_error("Hdf5Sink: grid blocks must hold whole rows");
     start2 = {first / s.nx, 0};
     count2 = {count / s.nx, s.nx};
   } else {
@@ -514,10 +512,9 @@ void Hdf5FootprintWriter::WriteBlock(std::size_t first, const Footprint& block) 
 
   const std::size_t K = static_cast<std::size_t>(s.kmax);
   std::vector<double> spl(K * count), pc(K * count), ps(K * count), fr(K * count), oa(count), da(count);
-  std::vector<double> total_oa(count, 0.0), total_da(count, 0.0);  // energies
-  std::vector<double> levels, freqs;
   std::size_t index = 0;
   auto write_source = [&](const RotorSpectra& r) {
+    const SourceLevels& levels = view.levels.sources[index];
     State::Source& src = s.sources[index++];
     const std::size_t Ks = static_cast<std::size_t>(r.num_harmonics);
     std::fill(spl.begin(), spl.end(), kFill);
@@ -525,28 +522,15 @@ void Hdf5FootprintWriter::WriteBlock(std::size_t first, const Footprint& block) 
     std::fill(ps.begin(), ps.end(), kFill);
     std::fill(fr.begin(), fr.end(), kFill);
     for (std::size_t j = 0; j < count; ++j) {
-      levels.clear();
-      freqs.clear();
       for (std::size_t k = 0; k < Ks; ++k) {
         const std::size_t i = j * Ks + k;
-        const double level = r.SplDb(static_cast<int>(j), static_cast<int>(k + 1));
         pc[k * count + j] = r.p_cos_pa[i];
         ps[k * count + j] = r.p_sin_pa[i];
         fr[k * count + j] = r.frequency_hz[i];
-        // A harmonic of exactly zero amplitude has no level (-inf): fill.
-        if (std::isfinite(level)) {
-          spl[k * count + j] = level;
-          levels.push_back(level);
-          freqs.push_back(r.frequency_hz[i]);
-        }
+        spl[k * count + j] = Stored(levels.spl_db[i]);
       }
-      const double o = OverallLevelDb(levels), a = AWeightedLevelDb(levels, freqs);
-      oa[j] = std::isfinite(o) ? o : kFill;
-      da[j] = std::isfinite(a) ? a : kFill;
-      if (src.independent && std::isfinite(o)) {
-        total_oa[j] += std::pow(10.0, o / 10.0);
-        total_da[j] += std::pow(10.0, a / 10.0);
-      }
+      oa[j] = Stored(levels.oaspl_db[j]);
+      da[j] = Stored(levels.dba_db[j]);
     }
     s.Write(src.spl, start3, count3, spl, "spl_" + src.tag);
     s.Write(src.p_cos, start3, count3, pc, "p_cos_" + src.tag);
@@ -554,7 +538,7 @@ void Hdf5FootprintWriter::WriteBlock(std::size_t first, const Footprint& block) 
     s.Write(src.frequency, start3, count3, fr, "frequency_" + src.tag);
     s.Write(src.oaspl, start2, count2, oa, "oaspl_" + src.tag);
     s.Write(src.dba, start2, count2, da, "dba_" + src.tag);
-    if (s.kind == ObserverSetKind::kList) {
+    if (s.per_observer_hub) {
       std::vector<double> column(count);
       for (int i = 0; i < 3; ++i) {
         for (std::size_t j = 0; j < count; ++j) column[j] = r.retarded_hub[j * 3 + i];
@@ -565,15 +549,16 @@ void Hdf5FootprintWriter::WriteBlock(std::size_t first, const Footprint& block) 
   };
   for (const auto& r : block.rotors) write_source(r);
   for (const auto& g : block.groups) write_source(g);
+  std::vector<double> total_oa(count), total_da(count);
   for (std::size_t j = 0; j < count; ++j) {
-    total_oa[j] = total_oa[j] > 0 ? 10.0 * std::log10(total_oa[j]) : kFill;
-    total_da[j] = total_da[j] > 0 ? 10.0 * std::log10(total_da[j]) : kFill;
+    total_oa[j] = Stored(view.levels.total_oaspl_db[j]);
+    total_da[j] = Stored(view.levels.total_dba_db[j]);
   }
   s.Write(s.total_oaspl, start2, count2, total_oa, "oaspl");
   s.Write(s.total_dba, start2, count2, total_da, "dba");
 }
 
-void Hdf5FootprintWriter::Finish(const ConvergenceSummary& convergence) {
+void Hdf5Sink::Finish(const ConvergenceSummary& convergence) {
   State& s = *state_;
   std::string names;
   for (const std::string& n : s.set_names) names += (names.empty() ? "" : ",") + n;
@@ -582,30 +567,13 @@ void Hdf5FootprintWriter::Finish(const ConvergenceSummary& convergence) {
   s.CloseSet();
   s.Check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), "flush");
   s.file.Reset();
-#ifdef HERON_WITH_MPI  // --- MPI-IO: closed on every rank; rank 0 owns the file ---
+#ifdef HERON_WITH_MPI  // closed on every rank; rank 0 owns the file
   if (s.comm != MPI_COMM_NULL) {
     s.dxpl.Reset();
     if (s.rank != 0) return;
   }
-#endif  // --- end MPI-IO ---
+#endif
   s.output.Commit();
-}
-
-ObserverSet PointsSet(const RotorCase& rotor_case) {
-  ObserverSet set;
-  set.name = "points";
-  set.kind = ObserverSetKind::kList;
-  set.origin = rotor_case.source_name;
-  for (const Observer& o : rotor_case.observers) set.points.push_back(o.position);
-  return set;
-}
-
-void WriteHdf5(const RotorCase& rotor_case, const Footprint& footprint, const std::string& path) {
-  Hdf5FootprintWriter writer(path, rotor_case, footprint.mode, footprint.as_printed,
-                             "heron " + std::string(ProgramVersion()));
-  writer.BeginSet(PointsSet(rotor_case));
-  writer.WriteBlock(0, footprint);
-  writer.Finish(footprint.convergence);
 }
 
 }  // namespace heron

@@ -1,0 +1,80 @@
+// Observers: the plain list of a case, the observer-set kinds (list, grid,
+// sphere), their positions, how a set is cut into blocks, how its points are
+// named in messages, and the shape (dimensions) its results have. Writers
+// and drivers ask Shape() and BlockStep() instead of checking kinds.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace heron {
+
+using Vec3 = std::array<double, 3>;
+
+struct Observer {
+  Vec3 position{};      // nominal position X_0, Y_0, Z_0 in fixed axes, m
+  std::string origin;   // where it was defined, for messages
+};
+
+// A named set of observers beyond the plain list: a ground grid, a
+// (hemi)sphere around a point, or a list. Positions are generated on demand so
+// that a million-point grid costs no memory until it is evaluated.
+enum class ObserverSetKind { kList, kGrid, kSphere };
+const char* ToString(ObserverSetKind kind);
+
+struct ObserverSet {
+  std::string name;
+  std::string origin;  // where it was defined, for messages
+  ObserverSetKind kind = ObserverSetKind::kList;
+  std::vector<Vec3> points;          // list: positions, m
+  std::vector<double> x, y;          // grid: axes, m; points are row-major (y, x)
+  double z = 0.0;                    // grid: height, m
+  Vec3 centre{};                     // sphere: centre, m
+  double radius = 0.0;               // sphere: radius, m
+  std::vector<double> azimuth;       // sphere: rad, from +X toward +Y
+  std::vector<double> elevation;     // sphere: rad, up positive; points row-major (elevation, azimuth)
+
+  std::size_t size() const;
+  Vec3 Position(std::size_t i) const;
+};
+
+// Largest number of observers one set may hold (a 10^4 x 10^4 grid).
+inline constexpr std::size_t kMaxObserversPerSet = 100'000'000;
+
+// How a set's per-observer results are laid out: a grid as rows (y, x), any
+// other set as one axis of observers. Observers are numbered row-major.
+struct SetShape {
+  bool grid = false;
+  std::size_t rows = 0;     // grid: y.size(); otherwise the number of observers
+  std::size_t columns = 1;  // grid: x.size(); otherwise 1
+  std::size_t size() const { return rows * columns; }
+  // Per-observer dimensions: {rows, columns} for a grid, {observers} otherwise.
+  std::vector<std::size_t> Dimensions() const;
+};
+SetShape Shape(const ObserverSet& set);
+
+// Streamed runs evaluate and write a set block by block: whole grid rows, at
+// most kBlockObservers observers, so memory stays bounded. The values do not
+// depend on the blocking.
+constexpr std::size_t kBlockObservers = 1 << 15;
+std::size_t BlockStep(const ObserverSet& set);
+
+struct RotorCase;
+
+// The case's plain observer list as an observer set named "points".
+ObserverSet PointsSet(const RotorCase& rotor_case);
+
+// The sets a run evaluates, in order: the plain list ("points", if the case
+// has one), then the case's observer sets.
+std::vector<ObserverSet> RunSets(const RotorCase& rotor_case);
+
+// Observer i of a set as error messages name it: {who, where}. `plain`: the
+// set is the case's own observer list (named "observer N", at its card or
+// key), else "observer set NAME point N at (x, y, z) m".
+std::pair<std::string, std::string> NameObserver(const RotorCase& rc, const ObserverSet& set,
+                                                 bool plain, std::size_t i);
+
+}  // namespace heron

@@ -1,0 +1,54 @@
+// Phase II's results: the pressure harmonics C_k, S_k of every rotor (and
+// coherent group of rotors) at a block of observers, with the Doppler-shifted
+// frequencies and the hub's retarded position, and how well they converged.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "heron/options.hpp"
+
+namespace heron {
+
+// Harmonics of one rotor (or one coherent group of rotors) at all observers.
+// Arrays are observer-major: index [j * num_harmonics + (k - 1)].
+struct RotorSpectra {
+  std::string label;               // "1", "2", or "1+3" for a group
+  std::vector<int> members;        // 0-based rotor indices
+  double blade_passage_hz = 0.0;   // B Omega / 2 pi
+  int num_harmonics = 0;
+  std::vector<double> frequency_hz;  // Doppler-shifted, heard by a fixed observer
+  std::vector<double> p_cos_pa;      // C_k, Pa (signed)
+  std::vector<double> p_sin_pa;      // S_k, Pa (signed)
+  std::vector<double> retarded_hub;  // [j * 3 + i], m; of the first member
+  std::vector<double> hub_mach;      // M0 toward the observer, per observer
+
+  std::size_t num_observers() const { return hub_mach.size(); }
+  double Amplitude(int j, int k) const;  // hypot(C, S), Pa (peak)
+  double SplDb(int j, int k) const;      // dB re 20 uPa, rms
+};
+
+struct ConvergenceSummary {
+  std::string criterion;  // one line, printed per run
+  int samples_min = 0;    // exact: source samples per revolution used (min, max)
+  int samples_max = 0;
+  double max_change_db = 0.0;  // largest level change between the two finest estimates
+};
+
+// The convergence line of a run, and the merge of blocks' summaries.
+std::string DescribeConvergence(Mode mode, const ConvergenceSummary& summary);
+void MergeConvergence(ConvergenceSummary& total, const ConvergenceSummary& block, Mode mode);
+
+struct Footprint {
+  Mode mode = Mode::kExact;
+  bool as_printed = false;
+  std::vector<RotorSpectra> rotors;  // one per rotor, input order
+  std::vector<RotorSpectra> groups;  // coherent combinations of >= 2 rotors
+  ConvergenceSummary convergence;
+  int threads = 1;
+  double wall_seconds = 0.0;
+
+  std::size_t num_observers() const { return rotors.empty() ? 0 : rotors[0].num_observers(); }
+};
+
+}  // namespace heron

@@ -1,0 +1,60 @@
+// The one entry point that runs a case: Phase I, then every observer set
+// block by block through the scheduler, the levels of each block, and the
+// sinks. `heron run`, `heron sweep` and the MPI driver all call it:
+//
+//   heron::RunOptions options;                  // mode, harmonics, threads, ...
+//   heron::Hdf5Sink hdf5("out.h5", rotor_case, options, history);
+//   heron::Sink* sinks[] = {&hdf5};
+//   heron::Summary summary;
+//   heron::RunCase(rotor_case, options, sinks, &summary);
+//   std::cerr << summary.BriefReport() << "\n";
+//
+// On an exception (InputError for a case outside the model, std::exception
+// for an output that cannot be written) nothing is committed: destroying
+// the sinks removes their temporary files.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <string>
+
+#include "heron/observers.hpp"
+#include "heron/options.hpp"
+#include "heron/phase_one.hpp"
+#include "heron/results.hpp"
+#include "heron/rotor_case.hpp"
+#include "heron/scheduler.hpp"
+#include "heron/sinks.hpp"
+
+namespace heron {
+
+// What a run did, for the one-line summary a driver prints.
+struct Summary {
+  RunOptions options;
+  std::size_t observers = 0;
+  std::size_t sets = 0;
+  std::size_t rotors = 0;
+  std::size_t groups = 0;   // coherent groups of rotors
+  int threads = 1;          // oneTBB workers
+  std::string simd_level;   // the kernels' instruction-set level
+  double phase_one_s = 0.0;
+  double evaluation_s = 0.0;  // Phase II, summed over blocks
+  double total_s = 0.0;       // RunCase from start to end; a driver may add its own reading time
+  ConvergenceSummary convergence;
+
+  // "N observers in S set(s), R rotors, G groups, mode M, K harmonics,
+  // T threads (L kernels), evaluation E s, total T s, R observers/s"
+  std::string BriefReport() const;
+};
+
+struct RunControl {
+  BlockScheduler* scheduler = nullptr;  // null: LocalScheduler (oneTBB in this process)
+  // Called after each block with the observers done and the run's total.
+  std::function<void(std::size_t done, std::size_t total)> progress;
+};
+
+void RunCase(const RotorCase& rotor_case, const RunOptions& options, std::span<Sink* const> sinks,
+             Summary* summary, const RunControl& control = {});
+
+}  // namespace heron

@@ -1,0 +1,108 @@
+// heron: the command line. `heron run` evaluates a case and writes the
+// requested outputs, `heron sweep` many cases into one file, `heron export`
+// a level as GIS files; each prints a one-line summary on stderr.
+//
+// Exit codes: 0 success; 1 I/O or other failure; 2 the input was rejected
+// (heron::InputError, an invalid option or environment variable); CLI11's
+// own code for a command line it cannot parse.
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <ctime>
+#include <exception>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include <hdf5.h>
+
+#include "cli/export_cli.hpp"
+#include "cli/run_command.hpp"
+#include "cli/sweep_command.hpp"
+#include "heron/acoustics.hpp"
+#include "heron/error.hpp"
+#include "heron/memory.hpp"
+#include "heron/output_file.hpp"
+
+#ifdef HERON_WITH_MPI
+#include "mpi/session.hpp"
+#endif
+
+namespace {
+
+std::string HistoryLine(int argc, char** argv) {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  std::string line = std::string(stamp) + " heron";
+  for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+  return line;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // HDF5's exit handler would close files again after a failed close (a full
+  // disk) and crash; the writers close everything themselves.
+  H5dont_atexit();
+  // Blocks of a streamed run reuse the previous block's pages.
+  heron::RetainFreedMemory();
+  // SIGINT/SIGTERM remove every temporary output file before exiting.
+  heron::InstallSignalCleanup();
+  int rank = 0;
+#ifdef HERON_WITH_MPI  // initialised for the life of main()
+  heron::mpi::Session mpi_session(argc, argv);
+  rank = mpi_session.rank();
+#endif
+  CLI::App app{"HERON: harmonic noise of helicopter rotors at fixed observers", "heron"};
+  app.set_version_flag("--version", std::string("heron ") + heron::ProgramVersion());
+  app.require_subcommand(1);
+  CLI::App* run = app.add_subcommand("run", "evaluate a case at every observer");
+  heron::cli::RunArguments run_args;
+  heron::cli::AddRunOptions(*run, run_args);
+  CLI::App* export_command = app.add_subcommand("export", "");
+  heron::ExportOptions export_options;
+  heron::AddExportOptions(*export_command, export_options);
+  CLI::App* sweep = app.add_subcommand("sweep", "evaluate every case of a list into one HDF5 file");
+  heron::cli::SweepArguments sweep_args;
+  heron::cli::AddSweepOptions(*sweep, sweep_args);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (rank != 0) {  // every rank parsed the same arguments; rank 0 alone prints
+      std::ostringstream discarded;
+      return app.exit(e, discarded, discarded);
+    }
+    return app.exit(e);
+  }
+
+  // HERON_SIMD picks the kernels' instruction-set level (README,
+  // "Performance"); unset, the best this CPU has. Every level gives the
+  // same bits, so this changes the speed only.
+  if (const char* level = std::getenv("HERON_SIMD"); level != nullptr) {
+    try {
+      heron::UseSimdLevel(level);
+    } catch (const std::invalid_argument& e) {
+      if (rank == 0) std::cerr << "heron: error: environment variable HERON_SIMD: " << e.what() << "\n";
+      return 2;
+    }
+  }
+
+  try {
+    if (*export_command) {
+      const heron::ExportSummary summary = heron::RunExport(export_options);
+      for (const std::string& w : summary.warnings) std::cerr << "heron: warning: " << w << "\n";
+      std::cerr << "heron: export: " << summary.BriefReport() << "\n";
+      return 0;
+    }
+    if (*sweep) return heron::cli::RunSweepCommand(sweep_args, HistoryLine(argc, argv));
+    return heron::cli::RunRunCommand(run_args, HistoryLine(argc, argv));
+  } catch (const heron::InputError& e) {
+    std::cerr << "heron: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "heron: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,155 @@
+#include "cli/run_command.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "heron/config_reader.hpp"
+#include "heron/error.hpp"
+#include "heron/run.hpp"
+
+#ifdef HERON_WITH_MPI
+#include "mpi/distributed_run.hpp"
+#endif
+
+namespace heron::cli {
+namespace {
+
+// Progress on stderr for long runs: observers done, rate, time left. Silent
+// when stderr is not a terminal, with --quiet, and for the first two seconds.
+class Progress {
+ public:
+  Progress(bool enabled) : enabled_(enabled && ::isatty(STDERR_FILENO)), start_(Clock::now()) {}
+  void Update(std::size_t done, std::size_t total) {
+    if (!enabled_) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (elapsed < 2.0 || elapsed - last_ < 0.2) return;
+    last_ = elapsed;
+    shown_ = true;
+    const double rate = done / elapsed;
+    const double left = rate > 0 ? (total - done) / rate : 0.0;
+    const int width = 30;
+    const int filled = static_cast<int>(width * static_cast<double>(done) / total);
+    std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu observers, %.0f/s, %.0f s left ", filled,
+                 "##############################", width - filled, "", done, total, rate, left);
+    std::fflush(stderr);
+  }
+  void Done() {
+    if (shown_) std::fputs("\r\033[K", stderr);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool enabled_;
+  Clock::time_point start_;
+  double last_ = 0.0;
+  bool shown_ = false;
+};
+
+}  // namespace
+
+void AddRunOptions(CLI::App& run, RunArguments& args) {
+  run.add_option("CASE", args.case_path, "case file: *.toml, or a HERON 1 card deck")->required();
+  run.add_option("-o,--output", args.hdf5_path, "write the results as HDF5 to OUT.h5")
+      ->type_name("OUT.h5");
+  run.add_option("--csv", args.csv_path, "write the results as CSV to OUT.csv")
+      ->type_name("OUT.csv");
+  run.add_option("--mode", args.mode, "exact (default) or heron1 (the 1969 algorithm)")
+      ->check(CLI::IsMember({"exact", "heron1"}));
+  run.add_flag("--as-printed", args.options.as_printed,
+               "with --mode heron1: reproduce the two defects of the 1969 program");
+  run.add_option("--harmonics", args.options.harmonics,
+                 "exact mode: blade-passage harmonics reported (default 10)")
+      ->check(CLI::Range(1, 1000))
+      ->type_name("K");
+  run.add_option("--threads", args.options.threads, "worker threads, 0 = all cores (default)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("N");
+  run.add_option("--samples", args.options.samples,
+                 "exact mode: source samples per revolution, 0 = automatic (default)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("N");
+  run.add_flag("--report", args.report,
+               "print the report (in the style of the 1969 print) on stdout");
+  run.add_flag("-q,--quiet", args.quiet, "no progress bar");
+  run.add_option("--compression", args.compression,
+                 "deflate level of the HDF5 datasets, 0 = none (default 1: smaller and slower)")
+      ->check(CLI::Range(0, 9))
+      ->type_name("LEVEL");
+#ifdef HERON_WITH_MPI
+  run.add_option("--schedule", args.schedule,
+                 "under mpirun: dynamic (default: a work queue) or static (blocks dealt round-robin)")
+      ->check(CLI::IsMember({"dynamic", "static"}));
+#endif
+}
+
+void PrintEpilogue(const std::string& default_output, bool as_printed, const std::string& summary_line,
+                   const std::string& convergence) {
+  if (!default_output.empty()) {
+    std::cerr << "heron: wrote " << default_output << " (no -o, --csv or --report given)\n";
+  }
+  if (as_printed) {
+    std::cerr << "heron: AS PRINTED: the two defects of the 1969 program are reproduced; "
+                 "these are not the corrected HERON 1 results\n";
+  }
+  std::cerr << "heron: " << summary_line << "\n";
+  if (!convergence.empty()) std::cerr << "heron: convergence: " << convergence << "\n";
+}
+
+int RunRunCommand(RunArguments& args, const std::string& history) {
+  const auto start = std::chrono::steady_clock::now();
+  FromString(args.mode, args.options.mode);  // IsMember has vetted the text
+  const bool default_output = args.hdf5_path.empty() && args.csv_path.empty() && !args.report;
+  if (default_output) args.hdf5_path = std::filesystem::path(args.case_path).stem().string() + ".h5";
+#ifdef HERON_WITH_MPI
+  if (mpi::WorldSize() > 1) {
+    mpi::RunRequest request{args.case_path, args.hdf5_path, args.csv_path, args.report, args.options, history,
+                            args.schedule == "static" ? mpi::Schedule::kStatic : mpi::Schedule::kDynamic,
+                            args.compression};
+    const mpi::RunResult result = mpi::RunDistributed(request);
+    if (result.failure.code != 0) {
+      if (result.root) std::cerr << "heron: error: " << result.failure.message << "\n";
+      return result.failure.code;
+    }
+    if (result.root) {
+      PrintEpilogue(default_output ? args.hdf5_path : "", args.options.as_printed, result.summary_line,
+                    result.summary.convergence.criterion);
+    }
+    return 0;
+  }
+#endif
+  try {
+    args.options.Validate();
+  } catch (const OptionError& e) {
+    throw InputError(e.what());
+  }
+
+  const RotorCase rotor_case = ReadCase(args.case_path);
+  std::vector<std::unique_ptr<Sink>> owned;
+  if (!args.hdf5_path.empty()) {
+    owned.push_back(std::make_unique<Hdf5Sink>(args.hdf5_path, rotor_case, args.options, history,
+                                               Hdf5Options{args.compression, nullptr}));
+  }
+  if (!args.csv_path.empty()) owned.push_back(std::make_unique<CsvSink>(args.csv_path));
+  if (args.report) owned.push_back(std::make_unique<ReportSink>(rotor_case, std::cout));
+  std::vector<Sink*> sinks;
+  for (const auto& sink : owned) sinks.push_back(sink.get());
+
+  Progress progress(!args.quiet);
+  RunControl control;
+  control.progress = [&](std::size_t done, std::size_t total) { progress.Update(done, total); };
+  Summary summary;
+  RunCase(rotor_case, args.options, sinks, &summary, control);
+  progress.Done();
+  summary.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  PrintEpilogue(default_output ? args.hdf5_path : "", args.options.as_printed, summary.BriefReport(),
+                summary.convergence.criterion);
+  return 0;
+}
+
+}  // namespace heron::cli

@@ -1,0 +1,37 @@
+// `heron run CASE [-o OUT.h5] [--csv OUT.csv] [--report] ...`
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "heron/options.hpp"
+#include "heron/sinks.hpp"
+
+namespace heron::cli {
+
+struct RunArguments {
+  std::string case_path;
+  std::string hdf5_path;
+  std::string csv_path;
+  std::string mode = "exact";
+  bool report = false;
+  bool quiet = false;
+  RunOptions options;
+  int compression = kDefaultHdf5Compression;  // deflate level of -o, 0 = none
+  std::string schedule = "dynamic";           // MPI builds: how observer tasks go to the ranks
+};
+
+void AddRunOptions(CLI::App& run, RunArguments& args);
+
+// Runs the case (over MPI when built with it and started on more than one
+// rank) and prints the summary; returns the exit status. Throws InputError
+// or std::exception for main() to report when running serially.
+int RunRunCommand(RunArguments& args, const std::string& history);
+
+// The lines every run ends with on stderr: the default output's name (when
+// neither -o, --csv nor --report was given), the AS PRINTED warning, the
+// summary and the convergence criterion.
+void PrintEpilogue(const std::string& default_output, bool as_printed, const std::string& summary_line,
+                   const std::string& convergence);
+
+}  // namespace heron::cli

@@ -1,0 +1,174 @@
+#include "evaluator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "heron/levels.hpp"
+#include "heron/units.hpp"
+
+namespace heron {
+namespace {
+
+// Convergence of exact mode: a reported level may move by at most this much
+// when the number of samples is halved, for every harmonic within
+// kLevelWindowDb of the strongest one at that observer (far weaker harmonics
+// carry no weight in any level people use, and their relative error is
+// limited by rounding, not by the quadrature).
+constexpr double kConvergenceDb = 0.001;
+constexpr double kLevelWindowDb = 60.0;
+constexpr int kMaxRetardedNodes = 4096;
+
+// The largest level change between two estimates of the same harmonics.
+double LevelChange(const double* C, const double* S, const double* C2, const double* S2, int K) {
+  double lmax = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < K; ++k) lmax = std::max(lmax, SplFromAmplitude(std::hypot(C[k], S[k])));
+  double change = 0.0;
+  for (int k = 0; k < K; ++k) {
+    const double l1 = SplFromAmplitude(std::hypot(C[k], S[k]));
+    if (l1 < lmax - kLevelWindowDb) continue;
+    const double l2 = SplFromAmplitude(std::hypot(C2[k], S2[k]));
+    change = std::max(change, std::abs(l1 - l2));
+  }
+  return change;
+}
+
+// Whether any source may come within 0.5 R of the observer or reach
+// M_r = 0.95 toward it: bounds by the largest source speed and extent.
+bool NeedsLimitScan(const Rotor& rotor, const RotorPhaseOne& p1, const Vec3& x0, double c0) {
+  if (p1.max_speed >= 0.95 * c0) return true;
+  const double* V = rotor.hub_velocity.data();
+  const double speed = std::sqrt(V[0] * V[0] + V[1] * V[1] + V[2] * V[2]);
+  double d2 = 0.0;
+  for (int i = 0; i < 3; ++i) d2 += (x0[i] - rotor.hub_position[i]) * (x0[i] - rotor.hub_position[i]);
+  const double d = std::sqrt(d2);
+  const double T = 2.0 * kPi / (rotor.omega * rotor.num_blades);
+  // The observer-hub offset changes by at most V (T + u) over the window.
+  const double u_max = (d + p1.max_extent + speed * T) / (c0 - speed);
+  return d - p1.max_extent - speed * (T + u_max) < 0.5 * rotor.radius;
+}
+
+std::string FormatDouble(double v, const char* format) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+
+}  // namespace
+
+EvaluatorScratch::EvaluatorScratch(int max_harmonics, int max_history) {
+  C.resize(max_harmonics);
+  S.resize(max_harmonics);
+  C2.resize(max_harmonics);
+  S2.resize(max_harmonics);
+  history.resize(max_history);
+  scratch.resize(SourceTimeScratchSize(max_harmonics));
+}
+
+ObserverOutcome EvaluateRotorAtObserver(const RotorCase& rc, const PhaseOne& phase_one, int h, const Vec3& x0,
+                                        std::size_t j, EvaluatorScratch& w, RotorSpectra& spec) {
+  const RunOptions& options = phase_one.options;
+  const Geometry geometry = phase_one.geometry;
+  std::vector<double>& C = w.C;
+  std::vector<double>& S = w.S;
+  std::vector<double>& C2 = w.C2;
+  std::vector<double>& S2 = w.S2;
+  const Rotor& rotor = rc.rotors[h];
+  const RotorPhaseOne& p1 = phase_one.rotors[h];
+  ObserverOutcome out;
+  const int K = p1.num_harmonics;
+  if (options.mode == Mode::kHeron1) {
+    Heron1Spectrum(rotor, p1.coefficients, rc.c0, x0, w.history, C.data(), S.data(), out.diagnostics);
+    if (NeedsLimitScan(rotor, p1, x0, rc.c0)) {
+      SourceTimeSpectrum(rotor, p1.scan_table, rc.c0, x0, 0, nullptr, nullptr, nullptr, nullptr, w.scratch,
+                         out.diagnostics);
+    }
+    out.samples = rotor.heron1.M / rotor.num_blades;
+  } else if (p1.periodic) {
+    for (const SourceTable& table : p1.levels) {
+      out.diagnostics = KernelDiagnostics{};
+      SourceTimeSpectrum(rotor, table, rc.c0, x0, K, C.data(), S.data(), C2.data(), S2.data(), w.scratch,
+                         out.diagnostics);
+      out.change_db = LevelChange(C.data(), S.data(), C2.data(), S2.data(), K);
+      out.samples = table.num_samples;
+      if (out.change_db <= kConvergenceDb) break;
+    }
+  } else {
+    // Pitch or roll rates: the history is not periodic; Gauss-Legendre in
+    // observer time, doubled until converged.
+    const double T = 2.0 * kPi / (rotor.omega * rotor.num_blades);
+    const int first = options.samples > 0 ? options.samples : 64;
+    const int last = options.samples > 0 ? options.samples : kMaxRetardedNodes;
+    for (int count = first;; count *= 2) {
+      std::copy(C.begin(), C.begin() + K, C2.begin());
+      std::copy(S.begin(), S.begin() + K, S2.begin());
+      out.diagnostics = KernelDiagnostics{};
+      GaussLegendreNodes(T, count, w.nodes, w.weights);
+      RetardedTimeSpectrum(rotor, p1.stations, geometry, rc.c0, x0, w.nodes, w.weights, K, C.data(), S.data(),
+                           out.diagnostics);
+      out.samples = count;
+      if (count == first) {
+        out.change_db = std::numeric_limits<double>::infinity();
+        if (count >= last) break;
+        continue;
+      }
+      out.change_db = LevelChange(C.data(), S.data(), C2.data(), S2.data(), K);
+      if (out.change_db <= kConvergenceDb || count >= last) break;
+    }
+  }
+  const HubRetardation hub = RetardHub(rotor, x0, rc.c0);
+  const double m0 = options.as_printed ? hub.mach_1969 : hub.mach;
+  for (int k = 0; k < K; ++k) {
+    spec.p_cos_pa[j * K + k] = C[k];
+    spec.p_sin_pa[j * K + k] = S[k];
+    spec.frequency_hz[j * K + k] = (k + 1) * spec.blade_passage_hz / (1.0 - m0);
+  }
+  for (int i = 0; i < 3; ++i) spec.retarded_hub[j * 3 + i] = hub.retarded_hub[i];
+  spec.hub_mach[j] = m0;
+  return out;
+}
+
+ConvergenceSummary SummariseConvergence(Mode mode, const std::vector<ObserverOutcome>& outcomes) {
+  ConvergenceSummary cs;
+  cs.samples_min = std::numeric_limits<int>::max();
+  for (const ObserverOutcome& o : outcomes) {
+    cs.samples_min = std::min(cs.samples_min, o.samples);
+    cs.samples_max = std::max(cs.samples_max, o.samples);
+    if (std::isfinite(o.change_db)) cs.max_change_db = std::max(cs.max_change_db, o.change_db);
+  }
+  if (outcomes.empty()) cs.samples_min = 0;
+  if (mode == Mode::kHeron1) cs.max_change_db = 0.0;
+  cs.criterion = DescribeConvergence(mode, cs);
+  return cs;
+}
+
+void MergeConvergence(ConvergenceSummary& total, const ConvergenceSummary& block, Mode mode) {
+  if (block.samples_max == 0) return;
+  if (total.samples_max == 0) {
+    total = block;
+  } else {
+    total.samples_min = std::min(total.samples_min, block.samples_min);
+    total.samples_max = std::max(total.samples_max, block.samples_max);
+    total.max_change_db = std::max(total.max_change_db, block.max_change_db);
+  }
+  total.criterion = DescribeConvergence(mode, total);
+}
+
+std::string DescribeConvergence(Mode mode, const ConvergenceSummary& cs) {
+  const std::string range = std::to_string(cs.samples_min) + ".." + std::to_string(cs.samples_max);
+  if (mode == Mode::kHeron1) {
+    return "heron1: 1969 discretisation, M/B samples per period (" + range +
+           "), retarded time to 1e-5 s";
+  }
+  std::string text = "exact: " + range +
+                     " samples per revolution (or observer-time nodes for rotors with pitch/roll "
+                     "rates); largest level change on halving them " +
+                     FormatDouble(cs.max_change_db, "%.2e") + " dB (criterion " +
+                     FormatDouble(kConvergenceDb, "%g") + " dB for harmonics within " +
+                     FormatDouble(kLevelWindowDb, "%g") + " dB of the strongest)";
+  if (cs.max_change_db > kConvergenceDb) text += " NOT CONVERGED";
+  return text;
+}
+
+}  // namespace heron

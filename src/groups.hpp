@@ -1,0 +1,21 @@
+// Result arrays of one rotor, and the coherent groups of rotors.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "heron/results.hpp"
+#include "heron/rotor_case.hpp"
+
+namespace heron {
+
+// Zeroed spectra of rotor h (K harmonics) at J observers.
+RotorSpectra MakeSpectra(const Rotor& rotor, int h, int K, std::size_t J);
+
+// Rotors with one blade-passage frequency (relative 1e-9) add coherently: their
+// observer-time windows coincide, so C and S add. One entry per group of two
+// or more rotors.
+std::vector<RotorSpectra> CombineGroups(const RotorCase& rc, const std::vector<RotorSpectra>& rotors,
+                                        std::size_t J);
+
+}  // namespace heron

@@ -1,0 +1,366 @@
+// Distributed `heron run`: see src/mpi/distributed_run.hpp for the design.
+
+#include "mpi/distributed_run.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "heron/config_reader.hpp"
+#include "heron/scheduler.hpp"
+#include "mpi/agree.hpp"
+#include "mpi/exchange.hpp"
+#include "mpi/parallel_file.hpp"
+
+namespace heron::mpi {
+namespace {
+
+constexpr std::size_t kBlocksPerRank = 4;   // static schedule: blocks per rank and epoch
+constexpr std::size_t kTasksPerRank = 16;   // dynamic schedule: tasks per rank and epoch
+
+double Now() { return MPI_Wtime(); }
+
+// A failure inside a collective HDF5 call sequence cannot be agreed on (the
+// other ranks may be blocked in the same call): end the job. MPI_Abort makes
+// mpirun send SIGTERM to every rank, whose handler removes the temporary
+// output file (src/output_file.cpp).
+[[noreturn]] void AbortJob(int rank, const std::string& what) {
+  std::fprintf(stderr, "heron: error (rank %d, during a collective write; aborting the job): %s\n", rank,
+               what.c_str());
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, 1);
+  std::abort();
+}
+
+template <typename F>
+void Collective(int rank, F&& f) {
+  const Failure failure = CaptureFailure(std::forward<F>(f));
+  if (failure.code != 0) AbortJob(rank, failure.message);
+}
+
+// Runs `f` on this rank, agrees with every rank on the outcome and throws
+// the agreed failure on every rank alike.
+template <typename F>
+void Agreed(MPI_Comm comm, F&& f) {
+  Rethrow(Agree(comm, CaptureFailure(std::forward<F>(f))));
+}
+
+struct Timings {
+  double phase_two_s = 0.0, io_s = 0.0, wait_s = 0.0, queue_s = 0.0;
+  unsigned long long observers = 0;  // evaluated on this rank
+};
+
+// The epochs of RunCase's blocks cut into tasks of whole rows, handed to the
+// ranks by the work queue or round-robin; each rank returns the epoch's rows
+// [R r / P, R (r + 1) / P) after the exchange.
+class DistributedScheduler final : public BlockScheduler {
+ public:
+  DistributedScheduler(MPI_Comm comm, Schedule schedule, Timings& timings)
+      : comm_(comm), dynamic_(schedule == Schedule::kDynamic), timings_(timings) {
+    MPI_Comm_rank(comm, &rank_);
+    MPI_Comm_size(comm, &ranks_);
+    if (dynamic_) {
+      queue_ = std::make_unique<WorkQueue>(comm);
+      next_ = queue_->Take();
+    }
+  }
+
+  void BeginSet(const RotorCase& rc, const PhaseOne& phase_one, const ObserverSet& set, bool plain) override {
+    // The set's sources with no observers: what a rank with no rows writes,
+    // and the shape of an exchanged block.
+    Agreed(comm_, [&] {
+      empty_ = EvaluateObservers(rc, phase_one, {}, [&](std::size_t i) { return NameObserver(rc, set, plain, i); });
+    });
+    row_ = Shape(set).columns;
+  }
+
+  EvaluatedBlock Evaluate(const RotorCase& rc, const PhaseOne& phase_one, const ObserverSet& set, bool plain,
+                          std::size_t epoch_first, std::size_t epoch_count) override {
+    epoch_first_ = epoch_first;
+    epoch_count_ = epoch_count;
+    // Tasks of whole rows; every observer's values are independent of its
+    // task, so the file is the same for any task size.
+    const std::size_t rows = epoch_count / row_;
+    const std::size_t per_rank = dynamic_ ? kTasksPerRank : kBlocksPerRank;
+    const std::size_t ranks = static_cast<std::size_t>(ranks_);
+    const std::size_t task_rows = std::max<std::size_t>(1, (rows + per_rank * ranks - 1) / (per_rank * ranks));
+    const std::size_t task_size = task_rows * row_;
+    const auto tasks = static_cast<long long>((epoch_count + task_size - 1) / task_size);
+    std::vector<Piece> pieces;
+    std::vector<Vec3> positions;
+    Failure failure;
+    long long failed_task = -1;
+    auto run_task = [&](long long t) {
+      const std::size_t first = epoch_first + static_cast<std::size_t>(t) * task_size;
+      const std::size_t count = std::min(task_size, epoch_first + epoch_count - first);
+      positions.resize(count);
+      for (std::size_t j = 0; j < count; ++j) positions[j] = set.Position(first + j);
+      const double t1 = Now();
+      failed_task = t;
+      failure = CaptureFailure([&] {
+        pieces.push_back({first, EvaluateObservers(rc, phase_one, positions, [&](std::size_t j) {
+                            return NameObserver(rc, set, plain, first + j);
+                          })});
+      });
+      timings_.phase_two_s += Now() - t1;
+      timings_.observers += count;
+      return failure.code == 0;
+    };
+    if (dynamic_) {
+      // Take tasks until the counter has passed the epoch: the task then
+      // held belongs to a later epoch (or to none).
+      while (next_ < base_ + tasks) {
+        if (!run_task(next_ - base_)) break;
+        const double t1 = Now();
+        next_ = queue_->Take();
+        timings_.queue_s += Now() - t1;
+      }
+    } else {
+      for (long long t = rank_; t < tasks; t += ranks_) {
+        if (!run_task(t)) break;
+      }
+    }
+    base_ += tasks;
+    // Everyone agrees before the exchange: a rank that failed makes every
+    // rank stop here, with the failure a serial run would meet first.
+    double t0 = Now();
+    Rethrow(AgreeEarliest(comm_, failure, failed_task));
+    timings_.wait_s += Now() - t0;
+
+    EvaluatedBlock block;
+    for (const Piece& p : pieces) MergeConvergence(block.convergence, p.block.convergence, phase_one.options.mode);
+    t0 = Now();
+    // Rank r writes the epoch's rows [rows r / P, rows (r + 1) / P).
+    std::vector<std::size_t> bounds(ranks + 1);
+    for (std::size_t r = 0; r <= ranks; ++r) bounds[r] = epoch_first + rows * r / ranks * row_;
+    bounds[ranks] = epoch_first + epoch_count;
+    Agreed(comm_, [&] { block.spectra = Redistribute(comm_, rank_, ranks_, empty_, pieces, bounds); });
+    timings_.io_s += Now() - t0;
+    block.first = bounds[rank_];
+    block.positions.resize(bounds[rank_ + 1] - bounds[rank_]);
+    for (std::size_t j = 0; j < block.positions.size(); ++j) block.positions[j] = set.Position(block.first + j);
+    return block;
+  }
+
+  void Finish(ConvergenceSummary& convergence, Mode mode) override {
+    queue_.reset();
+    int smin = convergence.samples_max > 0 ? convergence.samples_min : std::numeric_limits<int>::max();
+    int smax = convergence.samples_max;
+    double change = convergence.max_change_db;
+    MPI_Allreduce(MPI_IN_PLACE, &smin, 1, MPI_INT, MPI_MIN, comm_);
+    MPI_Allreduce(MPI_IN_PLACE, &smax, 1, MPI_INT, MPI_MAX, comm_);
+    MPI_Allreduce(MPI_IN_PLACE, &change, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    if (smax > 0) {
+      convergence.samples_min = smin;
+      convergence.samples_max = smax;
+      convergence.max_change_db = change;
+      convergence.criterion = DescribeConvergence(mode, convergence);
+    }
+  }
+
+  const Footprint& empty() const { return empty_; }
+  std::size_t epoch_first() const { return epoch_first_; }
+  std::size_t epoch_count() const { return epoch_count_; }
+
+ private:
+  MPI_Comm comm_;
+  bool dynamic_;
+  Timings& timings_;
+  int rank_ = 0, ranks_ = 1;
+  std::unique_ptr<WorkQueue> queue_;
+  long long next_ = 0;  // the task this rank holds
+  long long base_ = 0;  // the first task of the epoch
+  Footprint empty_;
+  std::size_t row_ = 1;
+  std::size_t epoch_first_ = 0, epoch_count_ = 0;
+};
+
+// The HDF5 sink driven by every rank alike: a failure inside the collective
+// calls ends the job; Finish (whose rename on rank 0 is not collective) is
+// agreed.
+class CollectiveSink final : public Sink {
+ public:
+  CollectiveSink(MPI_Comm comm, std::unique_ptr<Sink> inner, Timings& timings)
+      : comm_(comm), inner_(std::move(inner)), timings_(timings) {
+    MPI_Comm_rank(comm, &rank_);
+  }
+  void BeginSet(const ObserverSet& set, bool plain) override {
+    const double t0 = Now();
+    Collective(rank_, [&] { inner_->BeginSet(set, plain); });
+    timings_.io_s += Now() - t0;
+  }
+  void WriteBlock(const BlockView& block) override {
+    const double t0 = Now();
+    Collective(rank_, [&] { inner_->WriteBlock(block); });
+    timings_.io_s += Now() - t0;
+  }
+  void Finish(const ConvergenceSummary& convergence) override {
+    const double t0 = Now();
+    Agreed(comm_, [&] { inner_->Finish(convergence); });
+    inner_.reset();
+    timings_.io_s += Now() - t0;
+  }
+
+ private:
+  MPI_Comm comm_;
+  int rank_ = 0;
+  std::unique_ptr<Sink> inner_;
+  Timings& timings_;
+};
+
+// A sink that rank 0 alone writes (CSV, report): each epoch's slabs are
+// gathered to rank 0, which writes the serial run's block; failures are
+// agreed. `inner` is null on every other rank.
+class GatheringSink final : public Sink {
+ public:
+  GatheringSink(MPI_Comm comm, std::unique_ptr<Sink> inner, bool plain_only, const DistributedScheduler& scheduler,
+                Timings& timings)
+      : comm_(comm), inner_(std::move(inner)), plain_only_(plain_only), scheduler_(scheduler), timings_(timings) {
+    MPI_Comm_rank(comm, &rank_);
+    MPI_Comm_size(comm, &ranks_);
+  }
+  bool Wants(const ObserverSet&, bool plain) const override { return !plain_only_ || plain; }
+  void BeginSet(const ObserverSet& set, bool plain) override {
+    Agreed(comm_, [&] {
+      if (inner_) inner_->BeginSet(set, plain);
+    });
+  }
+  void WriteBlock(const BlockView& slab) override {
+    const double t0 = Now();
+    const std::size_t first = scheduler_.epoch_first(), count = scheduler_.epoch_count();
+    Agreed(comm_, [&] {
+      std::vector<Piece> pieces{{slab.first, slab.spectra}};
+      const Footprint block = GatherEpoch(comm_, rank_, ranks_, scheduler_.empty(), first, count, pieces);
+      if (!inner_) return;
+      std::vector<Vec3> positions(count);
+      for (std::size_t j = 0; j < count; ++j) positions[j] = slab.set.Position(first + j);
+      const BlockLevels levels = ComputeLevels(block);
+      inner_->WriteBlock({slab.set, slab.plain, first, slab.run_first - slab.first + first, positions, block, levels});
+    });
+    timings_.io_s += Now() - t0;
+  }
+  void Finish(const ConvergenceSummary& convergence) override {
+    const double t0 = Now();
+    Agreed(comm_, [&] {
+      if (inner_) inner_->Finish(convergence);
+    });
+    inner_.reset();
+    timings_.io_s += Now() - t0;
+  }
+
+ private:
+  MPI_Comm comm_;
+  int rank_ = 0, ranks_ = 1;
+  std::unique_ptr<Sink> inner_;
+  bool plain_only_;
+  const DistributedScheduler& scheduler_;
+  Timings& timings_;
+};
+
+}  // namespace
+
+const char* ToString(Schedule schedule) { return schedule == Schedule::kStatic ? "static" : "dynamic"; }
+
+RunResult RunDistributed(const RunRequest& req) {
+  MPI_Comm comm = MPI_COMM_WORLD;
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
+  const double start = Now();
+  RunResult result;
+  result.root = rank == 0;
+
+  // Every rank reads and validates the case and runs Phase I (deterministic:
+  // no communication needed); all fail alike on a bad case.
+  std::unique_ptr<RotorCase> rotor_case;
+  result.failure = Agree(comm, CaptureFailure([&] {
+    req.options.Validate();
+    rotor_case = std::make_unique<RotorCase>(ReadCase(req.case_path));
+  }));
+  if (result.failure.code != 0) return result;
+  const RotorCase& rc = *rotor_case;
+
+  Timings timings;
+  const ParallelFile parallel{comm};
+  std::unique_ptr<DistributedScheduler> scheduler;
+  std::vector<std::unique_ptr<Sink>> sinks;
+  Summary summary;
+  result.failure = CaptureFailure([&] {
+    // Creating the file is collective: a rank that fails there has failed
+    // in a collective call, which the others have completed or abandoned
+    // alike.
+    Agreed(comm, [&] {
+      if (!req.hdf5_path.empty()) {
+        sinks.push_back(std::make_unique<CollectiveSink>(
+            comm,
+            std::make_unique<Hdf5Sink>(req.hdf5_path, rc, req.options, req.history,
+                                       Hdf5Options{req.compression, &parallel}),
+            timings));
+      }
+    });
+    scheduler = std::make_unique<DistributedScheduler>(comm, req.schedule, timings);
+    if (!req.csv_path.empty()) {
+      std::unique_ptr<Sink> csv;
+      Agreed(comm, [&] {
+        if (rank == 0) csv = std::make_unique<CsvSink>(req.csv_path);
+      });
+      sinks.push_back(std::make_unique<GatheringSink>(comm, std::move(csv), false, *scheduler, timings));
+    }
+    if (req.report) {
+      std::unique_ptr<Sink> report;
+      if (rank == 0) report = std::make_unique<ReportSink>(rc, std::cout);
+      sinks.push_back(std::make_unique<GatheringSink>(comm, std::move(report), true, *scheduler, timings));
+    }
+    std::vector<Sink*> pointers;
+    for (const auto& s : sinks) pointers.push_back(s.get());
+    RunControl control;
+    control.scheduler = scheduler.get();
+    RunCase(rc, req.options, pointers, &summary, control);
+    if (rank == 0) std::cout.flush();
+  });
+  // On a failure every rank has thrown the same agreed failure at the same
+  // step; the sinks' destructors (the HDF5 file's collective close, on every
+  // rank alike) remove the temporary files.
+  sinks.clear();
+  scheduler.reset();
+  if (result.failure.code != 0) return result;
+  result.summary = summary;
+
+  // Timings: the slowest rank's Phase II and I/O, and how unequal the
+  // ranks' shares were.
+  double local[4] = {timings.phase_two_s, timings.io_s, timings.wait_s, timings.queue_s};
+  double most[4] = {0, 0, 0, 0}, sum[4] = {0, 0, 0, 0};
+  MPI_Reduce(local, most, 4, MPI_DOUBLE, MPI_MAX, 0, comm);
+  MPI_Reduce(local, sum, 4, MPI_DOUBLE, MPI_SUM, 0, comm);
+  unsigned long long fewest = 0, most_obs = 0;
+  MPI_Reduce(&timings.observers, &fewest, 1, MPI_UNSIGNED_LONG_LONG, MPI_MIN, 0, comm);
+  MPI_Reduce(&timings.observers, &most_obs, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, 0, comm);
+  if (rank == 0) {
+    const Summary& s = summary;
+    const double total_s = Now() - start;
+    const int harmonics = s.options.mode == Mode::kExact ? s.options.harmonics : 0;
+    char line[1024];
+    std::snprintf(line, sizeof line,
+                  "%zu observers in %zu set(s), %zu rotors, %zu groups, mode %s%s, %s harmonics, "
+                  "%d MPI ranks x %d threads (%s kernels), schedule %s, phase I %.3f s (every rank), phase II %.3f s "
+                  "(slowest rank; mean %.3f), I/O %.3f s (slowest), waiting %.3f s (slowest; mean %.3f), "
+                  "work queue %.3f s (slowest), observers per rank %llu..%llu, total %.3f s, %.0f observers/s",
+                  s.observers, s.sets, s.rotors, s.groups, ToString(s.options.mode),
+                  s.options.as_printed ? " (AS PRINTED)" : "",
+                  harmonics > 0 ? std::to_string(harmonics).c_str() : "KMAX", ranks, s.threads, s.simd_level.c_str(),
+                  ToString(req.schedule), s.phase_one_s, most[0], sum[0] / ranks, most[1], most[2], sum[2] / ranks,
+                  most[3], fewest, most_obs, total_s, total_s > 0 ? s.observers / total_s : 0.0);
+    result.summary_line = line;
+  }
+  return result;
+}
+
+}  // namespace heron::mpi

@@ -1,0 +1,86 @@
+#include "heron/observers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "heron/rotor_case.hpp"
+
+namespace heron {
+
+const char* ToString(ObserverSetKind kind) {
+  switch (kind) {
+    case ObserverSetKind::kList: return "list";
+    case ObserverSetKind::kGrid: return "grid";
+    case ObserverSetKind::kSphere: return "sphere";
+  }
+  return "list";
+}
+
+std::size_t ObserverSet::size() const {
+  switch (kind) {
+    case ObserverSetKind::kList: return points.size();
+    case ObserverSetKind::kGrid: return x.size() * y.size();
+    case ObserverSetKind::kSphere: return azimuth.size() * elevation.size();
+  }
+  return 0;
+}
+
+Vec3 ObserverSet::Position(std::size_t i) const {
+  switch (kind) {
+    case ObserverSetKind::kList: return points[i];
+    case ObserverSetKind::kGrid: return {x[i % x.size()], y[i / x.size()], z};
+    case ObserverSetKind::kSphere: {
+      const double az = azimuth[i % azimuth.size()], el = elevation[i / azimuth.size()];
+      return {centre[0] + radius * std::cos(el) * std::cos(az),
+              centre[1] + radius * std::cos(el) * std::sin(az), centre[2] + radius * std::sin(el)};
+    }
+  }
+  return {};
+}
+
+std::vector<std::size_t> SetShape::Dimensions() const {
+  if (grid) return {rows, columns};
+  return {rows};
+}
+
+SetShape Shape(const ObserverSet& set) {
+  if (set.kind == ObserverSetKind::kGrid) return {true, set.y.size(), set.x.size()};
+  return {false, set.size(), 1};
+}
+
+std::size_t BlockStep(const ObserverSet& set) {
+  const std::size_t row = Shape(set).columns;
+  return std::max<std::size_t>(1, kBlockObservers / row) * row;
+}
+
+ObserverSet PointsSet(const RotorCase& rotor_case) {
+  ObserverSet set;
+  set.name = "points";
+  set.kind = ObserverSetKind::kList;
+  set.origin = rotor_case.source_name;
+  for (const Observer& o : rotor_case.observers) set.points.push_back(o.position);
+  return set;
+}
+
+std::vector<ObserverSet> RunSets(const RotorCase& rotor_case) {
+  std::vector<ObserverSet> sets;
+  if (!rotor_case.observers.empty()) sets.push_back(PointsSet(rotor_case));
+  for (const ObserverSet& set : rotor_case.observer_sets) sets.push_back(set);
+  return sets;
+}
+
+std::pair<std::string, std::string> NameObserver(const RotorCase& rc, const ObserverSet& set,
+                                                 bool plain, std::size_t i) {
+  if (plain) {
+    const std::string& origin = rc.observers[i].origin;
+    return {"observer " + std::to_string(i + 1), origin.empty() ? rc.source_name : origin};
+  }
+  const Vec3 p = set.Position(i);
+  char text[160];
+  std::snprintf(text, sizeof text, "observer set %s point %zu at (%.6g, %.6g, %.6g) m",
+                set.name.c_str(), i + 1, p[0], p[1], p[2]);
+  return {text, set.origin};
+}
+
+}  // namespace heron

@@ -1,0 +1,71 @@
+// Phase I: per rotor, the 1969 coefficients (heron1 mode) or the exact
+// model's source tables at doubling sample counts (exact mode).
+
+#include "heron/phase_one.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "heron/acoustics.hpp"
+#include "phase_one_tables.hpp"
+
+namespace heron {
+namespace {
+
+constexpr int kRefinements = 4;  // the table holds 2^4 times the first estimate's samples
+constexpr int kScanSamples = 512;  // per revolution, for the limit scan of heron1 mode
+
+int NextPowerOfTwo(int n) {
+  int p = 1;
+  while (p < n) p *= 2;
+  return p;
+}
+
+}  // namespace
+
+std::shared_ptr<const PhaseOne> ComputePhaseOne(const RotorCase& rc, const RunOptions& options) {
+  options.Validate();
+  if (options.mode == Mode::kHeron1) ValidateForHeron1(rc);
+  auto phase_one = std::make_shared<PhaseOne>();
+  phase_one->options = options;
+  phase_one->geometry = options.as_printed ? Geometry::kAsPrinted1969 : Geometry::kCorrect;
+  const Geometry geometry = phase_one->geometry;
+  const int H = static_cast<int>(rc.rotors.size());
+  phase_one->rotors.resize(H);
+  for (int h = 0; h < H; ++h) {
+    const Rotor& rotor = rc.rotors[h];
+    RotorPhaseOne& p1 = phase_one->rotors[h];
+    p1.periodic = IsPeriodic(rotor);
+    if (options.mode == Mode::kHeron1) {
+      p1.coefficients = ComputeHeron1Coefficients(rotor, geometry);
+      p1.num_harmonics = Heron1HarmonicCount(rotor.heron1.M, rotor.num_blades);
+      p1.scan_table = BuildSourceTable(rotor, kScanSamples, Geometry::kCorrect);
+      const SourceTable& t = p1.scan_table;
+      for (std::size_t i = 0; i < t.vx.size(); ++i) {
+        p1.max_speed = std::max(p1.max_speed, std::sqrt(t.vx[i] * t.vx[i] + t.vy[i] * t.vy[i] + t.vz[i] * t.vz[i]));
+        p1.max_extent = std::max(p1.max_extent, std::sqrt(t.yx[i] * t.yx[i] + t.yy[i] * t.yy[i] + t.yz[i] * t.yz[i]));
+      }
+      continue;
+    }
+    p1.num_harmonics = options.harmonics;
+    p1.stations = BuildStationModels(rotor);
+    if (!p1.periodic) continue;
+    if (options.samples > 0) {
+      p1.levels.push_back(BuildSourceTable(rotor, options.samples, geometry));
+    } else {
+      // First estimate: four samples per period of the highest harmonic in the
+      // integrand (K B from the phase, plus the input harmonics), doubled until
+      // converged. The coarser levels are subsets of the finest.
+      const int bandwidth = options.harmonics * rotor.num_blades + HighestInputHarmonic(rotor) + 8;
+      const int first = std::max(64, NextPowerOfTwo(4 * bandwidth));
+      SourceTable finest = BuildSourceTable(rotor, first << kRefinements, geometry);
+      for (int level = 0; level < kRefinements; ++level) {
+        p1.levels.push_back(Subsample(finest, 1 << (kRefinements - level)));
+      }
+      p1.levels.push_back(std::move(finest));
+    }
+  }
+  return phase_one;
+}
+
+}  // namespace heron

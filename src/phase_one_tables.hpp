@@ -1,0 +1,34 @@
+// What Phase I prepares (include/heron/phase_one.hpp), as the evaluator reads
+// it; immutable during Phase II.
+#pragma once
+
+#include <vector>
+
+#include "heron/coefficients.hpp"
+#include "heron/kinematics.hpp"
+#include "heron/options.hpp"
+#include "heron/source_table.hpp"
+
+namespace heron {
+
+struct RotorPhaseOne {
+  bool periodic = true;
+  int num_harmonics = 0;
+  std::vector<StationModel> stations;  // exact model
+  std::vector<SourceTable> levels;     // exact, periodic rotors: samples doubling level by level
+  Heron1Coefficients coefficients;     // heron1 mode
+  // heron1 mode samples the sources too sparsely (M / B times per period) to
+  // see every close approach or Mach number peak; a table of the exact model
+  // is scanned instead where a bound says the limits may be reached.
+  SourceTable scan_table;
+  double max_speed = 0.0;   // m/s, over the scan table
+  double max_extent = 0.0;  // largest source distance from the hub, m
+};
+
+struct PhaseOne {
+  RunOptions options;
+  Geometry geometry = Geometry::kCorrect;
+  std::vector<RotorPhaseOne> rotors;
+};
+
+}  // namespace heron

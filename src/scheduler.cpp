@@ -1,0 +1,123 @@
+#include "heron/scheduler.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+
+#include "diagnostics.hpp"
+#include "evaluator.hpp"
+#include "groups.hpp"
+#include "phase_one_tables.hpp"
+#include "tsan_sync.hpp"
+
+namespace heron {
+namespace {
+
+// Observers per Phase II task; HERON_GRAIN overrides it (for measuring).
+std::size_t GrainSize() {
+  static const std::size_t grain = [] {
+    const char* text = std::getenv("HERON_GRAIN");
+    const long value = text ? std::atol(text) : 0;
+    return value > 0 ? static_cast<std::size_t>(value) : std::size_t{8};
+  }();
+  return grain;
+}
+
+}  // namespace
+
+ThreadScope::ThreadScope(int threads) {
+  if (threads > 0) {
+    limit_ = std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                   threads);
+  }
+  threads_ = threads > 0 ? threads : tbb::info::default_concurrency();
+}
+
+Footprint EvaluateObservers(const RotorCase& rc, const PhaseOne& phase_one,
+                            std::span<const Vec3> positions, const ObserverNamer& name_of) {
+  const RunOptions& options = phase_one.options;
+  const auto start = std::chrono::steady_clock::now();
+  const int H = static_cast<int>(rc.rotors.size());
+  const std::size_t J = positions.size();
+
+  Footprint fp;
+  fp.mode = options.mode;
+  fp.as_printed = options.as_printed;
+  for (int h = 0; h < H; ++h)
+    fp.rotors.push_back(MakeSpectra(rc.rotors[h], h, phase_one.rotors[h].num_harmonics, J));
+  std::vector<ObserverOutcome> outcomes(J * H);
+
+  // Each observer is computed by one task from read-only Phase I data into
+  // its own slots. Scratch is per worker (allocated once per thread, not per
+  // range), and a kernel's diagnostics go to a local copy, stored once per
+  // observer.
+  int kmax = 1, hist = 1;
+  for (int h = 0; h < H; ++h) {
+    kmax = std::max(kmax, phase_one.rotors[h].num_harmonics);
+    hist = std::max(hist, rc.rotors[h].heron1.M);
+  }
+  tbb::enumerable_thread_specific<EvaluatorScratch> scratches([&] { return EvaluatorScratch(kmax, hist); });
+  auto evaluate = [&](const tbb::blocked_range<std::size_t>& range) {
+    EvaluatorScratch& w = scratches.local();
+    for (std::size_t j = range.begin(); j != range.end(); ++j) {
+      for (int h = 0; h < H; ++h) {
+        outcomes[j * H + h] = EvaluateRotorAtObserver(rc, phase_one, h, positions[j], j, w, fp.rotors[h]);
+      }
+    }
+  };
+  // An arena of the requested size, so that N threads really run even beyond
+  // the core count (ThreadScope lifts TBB's worker limit to match).
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  // Grain: observers per task (BENCHMARKS.md, "grain"); a task of heron1 mode
+  // is then about 0.5 ms, of exact mode more, and the tail stays short.
+  const std::size_t grain = GrainSize();
+  const char token = 0;
+  TsanRelease(&token);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, J, grain),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        TsanAcquire(&token);
+                        evaluate(r);
+                        TsanRelease(&token);
+                      });
+  });
+  TsanAcquire(&token);
+  CheckDiagnostics(rc, outcomes, J, name_of);
+
+  fp.groups = CombineGroups(rc, fp.rotors, J);
+  fp.convergence = SummariseConvergence(options.mode, outcomes);
+  fp.threads = arena.max_concurrency();
+  fp.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return fp;
+}
+
+Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
+  const ThreadScope threads(options.threads);
+  const auto phase_one = ComputePhaseOne(rc, options);
+  const ObserverSet points = PointsSet(rc);
+  std::vector<Vec3> positions;
+  for (const Observer& o : rc.observers) positions.push_back(o.position);
+  return EvaluateObservers(rc, *phase_one, positions,
+                           [&](std::size_t j) { return NameObserver(rc, points, true, j); });
+}
+
+EvaluatedBlock LocalScheduler::Evaluate(const RotorCase& rc, const PhaseOne& phase_one, const ObserverSet& set,
+                                        bool plain, std::size_t first, std::size_t count) {
+  EvaluatedBlock block;
+  block.first = first;
+  block.positions.resize(count);
+  for (std::size_t j = 0; j < count; ++j) block.positions[j] = set.Position(first + j);
+  block.spectra = EvaluateObservers(rc, phase_one, block.positions,
+                                    [&](std::size_t j) { return NameObserver(rc, set, plain, first + j); });
+  block.convergence = block.spectra.convergence;
+  return block;
+}
+
+}  // namespace heron

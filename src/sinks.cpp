@@ -1,0 +1,33 @@
+// A whole Footprint of the plain observer list through a sink, in one block.
+
+#include <sstream>
+
+#include "heron/sinks.hpp"
+
+namespace heron {
+namespace {
+
+void WriteWhole(Sink& sink, const RotorCase& rotor_case, const Footprint& footprint) {
+  const ObserverSet points = PointsSet(rotor_case);
+  const BlockLevels levels = ComputeLevels(footprint);
+  sink.BeginSet(points, true);
+  sink.WriteBlock({points, true, 0, 0, points.points, footprint, levels});
+  sink.Finish(footprint.convergence);
+}
+
+}  // namespace
+
+void WriteCsv(const RotorCase& rotor_case, const Footprint& footprint, const std::string& path) {
+  CsvSink sink(path);
+  WriteWhole(sink, rotor_case, footprint);
+}
+
+void WriteHdf5(const RotorCase& rotor_case, const Footprint& footprint, const std::string& path) {
+  RunOptions options;
+  options.mode = footprint.mode;
+  options.as_printed = footprint.as_printed;
+  Hdf5Sink sink(path, rotor_case, options, "heron " + std::string(ProgramVersion()));
+  WriteWhole(sink, rotor_case, footprint);
+}
+
+}  // namespace heron
