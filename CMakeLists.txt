@@ -58,6 +58,7 @@ add_library(heron_core STATIC
   src/output_file.cpp
   src/csv_writer.cpp
   src/hdf5_writer.cpp
+  src/hdf5_handle.cpp
   src/report.cpp
   src/georeference.cpp
   src/export.cpp

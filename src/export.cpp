@@ -29,6 +29,7 @@
 #include "heron/error.hpp"
 #include "heron/georeference.hpp"
 #include "heron/output_file.hpp"
+#include "hdf5_handle.hpp"
 
 namespace heron {
 namespace {
@@ -60,57 +61,10 @@ std::string JoinList(const std::vector<std::string>& items) {
 // ---------------------------------------------------------------------------
 // HDF5 reading
 
-// Owns an HDF5 identifier; closes it with the matching H5?close.
-class H5Id {
- public:
-  H5Id() = default;
-  H5Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  H5Id(const H5Id&) = delete;
-  H5Id& operator=(const H5Id&) = delete;
-  H5Id(H5Id&& other) noexcept : id_(other.id_), close_(other.close_) { other.id_ = -1; }
-  H5Id& operator=(H5Id&& other) noexcept {
-    if (this != &other) {
-      Reset();
-      id_ = other.id_;
-      close_ = other.close_;
-      other.id_ = -1;
-    }
-    return *this;
-  }
-  ~H5Id() { Reset(); }
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-
- private:
-  void Reset() {
-    if (id_ >= 0 && close_ != nullptr) close_(id_);
-    id_ = -1;
-  }
-  hid_t id_ = -1;
-  herr_t (*close_)(hid_t) = nullptr;
-};
-
-// HDF5 prints an error stack for every failed call unless told not to; the
-// failures here are reported once, as exceptions.
-class QuietHdf5 {
- public:
-  QuietHdf5() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  QuietHdf5(const QuietHdf5&) = delete;
-  QuietHdf5& operator=(const QuietHdf5&) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
-
 // Reads one results file; every message names the file and the object.
 class ResultsFile {
  public:
-  explicit ResultsFile(const std::string& path) : path_(path) {
+  explicit ResultsFile(const std::string& path) : path_(path), check_(path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
       throw std::runtime_error("cannot read " + path + ": no such file");
@@ -118,7 +72,7 @@ class ResultsFile {
     if (H5Fis_hdf5(path.c_str()) <= 0) {
       throw std::runtime_error("cannot read " + path + ": not an HDF5 file");
     }
-    file_ = H5Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    file_ = Hdf5Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file_.valid()) throw std::runtime_error("cannot read " + path + ": H5Fopen failed");
   }
 
@@ -140,13 +94,13 @@ class ResultsFile {
     return info.type == H5O_TYPE_DATASET;
   }
 
-  H5Id OpenGroup(const std::string& name) const {
-    H5Id group(H5Gopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Gclose);
+  Hdf5Handle OpenGroup(const std::string& name) const {
+    Hdf5Handle group(H5Gopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Gclose);
     if (!group.valid()) Fail("/" + name, "cannot open the group");
     return group;
   }
-  H5Id OpenDataset(hid_t group, const std::string& where, const std::string& name) const {
-    H5Id dataset(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
+  Hdf5Handle OpenDataset(hid_t group, const std::string& where, const std::string& name) const {
+    Hdf5Handle dataset(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
     if (!dataset.valid()) Fail(where + "/" + name, "cannot open the dataset");
     return dataset;
   }
@@ -168,78 +122,19 @@ class ResultsFile {
     return names;
   }
 
-  // A string attribute (fixed-length or variable-length, scalar or one
-  // element); nullopt when absent. `where` names the object in messages.
+  // A string attribute, or a numeric one holding one number; nullopt when
+  // absent. `where` names the object in messages.
   std::optional<std::string> StringAttribute(hid_t object, const std::string& where,
                                              const std::string& name) const {
-    if (H5Aexists(object, name.c_str()) <= 0) return std::nullopt;
-    H5Id attribute(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
-    H5Id type(H5Aget_type(attribute.get()), H5Tclose);
-    if (!attribute.valid() || !type.valid() || H5Tget_class(type.get()) != H5T_STRING) {
-      Fail(where + " attribute " + name, "expected a string attribute");
-    }
-    H5Id space(H5Aget_space(attribute.get()), H5Sclose);
-    if (H5Sget_simple_extent_npoints(space.get()) != 1) {
-      Fail(where + " attribute " + name, "expected one string");
-    }
-    std::string value;
-    if (H5Tis_variable_str(type.get()) > 0) {
-      H5Id memory(H5Tcopy(H5T_C_S1), H5Tclose);
-      H5Tset_size(memory.get(), H5T_VARIABLE);
-      H5Tset_cset(memory.get(), H5Tget_cset(type.get()));
-      char* text = nullptr;
-      if (H5Aread(attribute.get(), memory.get(), &text) < 0) {
-        Fail(where + " attribute " + name, "cannot read it");
-      }
-      if (text != nullptr) value = text;
-      H5free_memory(text);
-    } else {
-      const std::size_t size = H5Tget_size(type.get());
-      H5Id memory(H5Tcopy(H5T_C_S1), H5Tclose);
-      H5Tset_size(memory.get(), size);
-      H5Tset_strpad(memory.get(), H5T_STR_NULLPAD);
-      H5Tset_cset(memory.get(), H5Tget_cset(type.get()));
-      std::string buffer(size, '\0');
-      if (H5Aread(attribute.get(), memory.get(), buffer.data()) < 0) {
-        Fail(where + " attribute " + name, "cannot read it");
-      }
-      value = buffer.substr(0, buffer.find('\0'));
-      if (H5Tget_strpad(type.get()) == H5T_STR_SPACEPAD) {
-        value.erase(value.find_last_not_of(' ') + 1);
-      }
-    }
-    return value;
+    return check_.ReadStringAttribute(object, where, name);
   }
-
-  // A numeric attribute as doubles (any size); nullopt when absent.
-  std::optional<std::vector<double>> NumericAttribute(hid_t object, const std::string& where,
-                                                      const std::string& name) const {
-    if (H5Aexists(object, name.c_str()) <= 0) return std::nullopt;
-    H5Id attribute(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
-    H5Id type(H5Aget_type(attribute.get()), H5Tclose);
-    const H5T_class_t type_class = H5Tget_class(type.get());
-    if (type_class != H5T_INTEGER && type_class != H5T_FLOAT) {
-      Fail(where + " attribute " + name, "expected a numeric attribute");
-    }
-    H5Id space(H5Aget_space(attribute.get()), H5Sclose);
-    const hssize_t count = H5Sget_simple_extent_npoints(space.get());
-    std::vector<double> values(static_cast<std::size_t>(std::max<hssize_t>(count, 0)));
-    if (count > 0 && H5Aread(attribute.get(), H5T_NATIVE_DOUBLE, values.data()) < 0) {
-      Fail(where + " attribute " + name, "cannot read it");
-    }
-    return values;
-  }
-
   std::optional<double> ScalarAttribute(hid_t object, const std::string& where,
                                         const std::string& name) const {
-    const auto values = NumericAttribute(object, where, name);
-    if (!values) return std::nullopt;
-    if (values->size() != 1) Fail(where + " attribute " + name, "expected one number");
-    return values->front();
+    return check_.ReadScalarAttribute(object, where, name);
   }
 
   std::vector<hsize_t> Shape(hid_t dataset) const {
-    H5Id space(H5Dget_space(dataset), H5Sclose);
+    Hdf5Handle space(H5Dget_space(dataset), H5Sclose);
     const int rank = H5Sget_simple_extent_ndims(space.get());
     std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
     if (rank > 0) H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
@@ -249,7 +144,7 @@ class ResultsFile {
   // A whole 1-D dataset as doubles.
   std::vector<double> Read1D(hid_t group, const std::string& where,
                              const std::string& name) const {
-    H5Id dataset = OpenDataset(group, where, name);
+    Hdf5Handle dataset = OpenDataset(group, where, name);
     const auto dims = Shape(dataset.get());
     if (dims.size() != 1) Fail(where + "/" + name, "expected a 1-D coordinate variable");
     std::vector<double> values(dims[0]);
@@ -265,15 +160,15 @@ class ResultsFile {
   std::vector<double> ReadPlane(hid_t dataset, const std::string& where, int plane,
                                 hsize_t ny, hsize_t nx) const {
     std::vector<double> values(ny * nx);
-    H5Id file_space(H5Dget_space(dataset), H5Sclose);
-    H5Id memory_space;
+    Hdf5Handle file_space(H5Dget_space(dataset), H5Sclose);
+    Hdf5Handle memory_space;
     hid_t select = H5S_ALL;
     if (plane >= 0) {
       const hsize_t start[3] = {static_cast<hsize_t>(plane), 0, 0};
       const hsize_t count[3] = {1, ny, nx};
       H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
       const hsize_t memory_dims[2] = {ny, nx};
-      memory_space = H5Id(H5Screate_simple(2, memory_dims, nullptr), H5Sclose);
+      memory_space = Hdf5Handle(H5Screate_simple(2, memory_dims, nullptr), H5Sclose);
       select = memory_space.get();
     }
     if (H5Dread(dataset, H5T_NATIVE_DOUBLE, select, plane >= 0 ? file_space.get() : H5S_ALL,
@@ -283,13 +178,15 @@ class ResultsFile {
     return values;
   }
 
+  // "<file>: <object>: <why>"
   [[noreturn]] void Fail(const std::string& object, const std::string& why) const {
-    throw std::runtime_error(path_ + ": " + object + ": " + why);
+    check_.Fail(object + ": " + why);
   }
 
  private:
   std::string path_;
-  H5Id file_;
+  Hdf5Checker check_;
+  Hdf5Handle file_;
 };
 
 // ---------------------------------------------------------------------------
@@ -321,7 +218,7 @@ std::string ChooseSet(const ResultsFile& file, const std::string& requested) {
   std::vector<std::string> grids;
   for (const auto& name : sets) {
     if (!file.IsGroup(file.root(), name)) continue;
-    H5Id group = file.OpenGroup(name);
+    Hdf5Handle group = file.OpenGroup(name);
     if (file.StringAttribute(group.get(), "/" + name, "kind").value_or("") == "grid") {
       grids.push_back(name);
     }
@@ -337,7 +234,7 @@ std::string ChooseSet(const ResultsFile& file, const std::string& requested) {
     ThrowInputError(file.path(), "--set " + requested, "the name of a grid set in the file",
                     "no group /" + requested + " (grid sets: " + JoinList(grids) + ")");
   }
-  H5Id group = file.OpenGroup(requested);
+  Hdf5Handle group = file.OpenGroup(requested);
   const std::string kind =
       file.StringAttribute(group.get(), "/" + requested, "kind").value_or("(no kind attribute)");
   if (kind != "grid") {
@@ -359,7 +256,7 @@ void ReadGeoreference(const ResultsFile& file, hid_t group, hid_t dataset, Field
   if (!file.IsDataset(group, mapping)) {
     file.Fail(field.variable, "grid_mapping names " + Quoted(mapping) + ", which is not in " + where);
   }
-  H5Id crs = file.OpenDataset(group, where, mapping);
+  Hdf5Handle crs = file.OpenDataset(group, where, mapping);
   const std::string crs_where = where + "/" + mapping;
   const auto require = [&](const std::string& name) {
     const auto value = file.ScalarAttribute(crs.get(), crs_where, name);
@@ -408,7 +305,7 @@ Field ReadField(const ExportOptions& options) {
   field.title = file.StringAttribute(file.root(), "/", "title").value_or("");
   field.set = ChooseSet(file, options.set);
   const std::string where = "/" + field.set;
-  H5Id group = file.OpenGroup(field.set);
+  Hdf5Handle group = file.OpenGroup(field.set);
 
   const std::vector<std::string> sources =
       SplitList(file.StringAttribute(group.get(), where, "sources").value_or(""));
@@ -453,7 +350,7 @@ Field ReadField(const ExportOptions& options) {
   const hsize_t nx = field.x.size(), ny = field.y.size();
   if (nx == 0 || ny == 0) file.Fail(where, "empty grid");
 
-  H5Id dataset = file.OpenDataset(group.get(), where, name);
+  Hdf5Handle dataset = file.OpenDataset(group.get(), where, name);
   const auto shape = file.Shape(dataset.get());
   int plane = -1;
   if (spl) {
