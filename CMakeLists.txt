@@ -49,6 +49,8 @@ add_library(heron_core STATIC
   src/rotor_case.cpp
   src/deck_reader.cpp
   src/config_reader.cpp
+  src/toml_keys.cpp
+  src/observer_set_reader.cpp
   src/kinematics.cpp
   src/coefficients.cpp
   src/source_table.cpp

@@ -1,0 +1,42 @@
+// The TOML case reader behind ParseConfig (heron/config_reader.hpp): one
+// parser a file, its errors collected and thrown together once the whole
+// file is read. The case, its rotors and its georeference are read in
+// config_reader.cpp; the observer sets in observer_set_reader.cpp.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "heron/legacy_units.hpp"
+#include "heron/rotor_case.hpp"
+#include "toml_keys.hpp"
+
+namespace heron {
+
+class ConfigParser : private TomlKeyReader {
+ public:
+  explicit ConfigParser(const std::string& file_name) : TomlKeyReader(file_name) {}
+  RotorCase Parse(const std::string& text);
+
+ private:
+  Rotor ReadRotor(const toml::table& table, int index);
+  void ReadObserverSet(const toml::table& table, int index, RotorCase& rotor_case);
+  void ReadGrid(const toml::table& table, const std::string& path, const RotorCase& rotor_case,
+                ObserverSet& set);
+  void ReadSphere(const toml::table& table, const std::string& path, const RotorCase& rotor_case,
+                  bool hemisphere, ObserverSet& set);
+  void ReadPointsFile(const toml::table& table, const std::string& path, ObserverSet& set);
+  // An axis [min, max] with spacing or count, in m.
+  std::optional<std::vector<double>> ReadAxis(const toml::table& table, const std::string& path,
+                                              std::string_view key, int axis, double offset,
+                                              const std::string& unit);
+  void ReadGeoreference(const toml::table& table, RotorCase& rotor_case);
+
+  InputUnits units_;
+};
+
+}  // namespace heron

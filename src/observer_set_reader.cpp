@@ -1,0 +1,321 @@
+// The observer sets of a TOML case ([[observer_set]]): grids, spheres and
+// hemispheres, and lists given inline or as a CSV file. Lengths are read in
+// the case's units and converted to m here.
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "config_parser.hpp"
+#include "heron/deck_reader.hpp"
+#include "heron/error.hpp"
+#include "heron/rotor_case.hpp"
+#include "heron/units.hpp"
+
+namespace heron {
+
+std::optional<std::vector<double>> ConfigParser::ReadAxis(const toml::table& table,
+                                                          const std::string& path,
+                                                          std::string_view key, int axis,
+                                                          double offset,
+                                                          const std::string& unit) {
+  const toml::node* node = table.get(key);
+  const std::string key_path = KeyPath(path, key);
+  if (!node) {
+    errors_.Add(MissingWhere(table, path), key_path, "[min, max] (" + unit + ")", "no such key");
+    return std::nullopt;
+  }
+  const auto extent = ReadNumbers(*node, key_path, 2);
+  if (!extent) return std::nullopt;
+  const double lo = (*extent)[0], hi = (*extent)[1];
+  if (!(hi > lo)) {
+    errors_.Add(Where(*node), key_path, "an extent [min, max] with max > min",
+                "[" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]");
+    return std::nullopt;
+  }
+  // spacing = d or [dx, dy]; or count = [nx, ny].
+  const toml::node* spacing = table.get("spacing");
+  const toml::node* count = table.get("count");
+  if ((spacing != nullptr) == (count != nullptr)) {
+    errors_.Add(spacing ? Where(*spacing) : MissingWhere(table, path), KeyPath(path, "spacing"),
+                "either spacing (" + unit + ") or count = [nx, ny], not both",
+                spacing ? "both" : "neither");
+    return std::nullopt;
+  }
+  std::size_t n = 0;
+  double step = 0.0;
+  if (spacing) {
+    std::optional<double> d;
+    const std::string spath = KeyPath(path, "spacing");
+    if (spacing->is_array()) {
+      if (const auto both = ReadNumbers(*spacing, spath, 2)) d = (*both)[axis];
+    } else if (spacing->is_number()) {
+      d = ReadNumber(table, path, "spacing", true, unit);
+    } else {
+      errors_.Add(Where(*spacing), spath, "a number or [dx, dy] (" + unit + ")", Describe(*spacing));
+    }
+    if (!d) return std::nullopt;
+    if (!(*d > 0.0)) {
+      errors_.Add(Where(*spacing), spath, "a spacing > 0", FormatNumber(*d));
+      return std::nullopt;
+    }
+    // Points min, min + d, ... up to max (within rounding).
+    const double intervals = std::floor((hi - lo) / *d * (1.0 + 1e-12));
+    if (intervals + 1.0 > static_cast<double>(kMaxObserversPerSet)) {
+      errors_.Add(Where(*spacing), spath,
+                  "at most " + std::to_string(kMaxObserversPerSet) + " points per set",
+                  FormatNumber(intervals + 1.0) + " along one axis");
+      return std::nullopt;
+    }
+    n = static_cast<std::size_t>(intervals) + 1;
+    step = *d;
+  } else {
+    const std::string cpath = KeyPath(path, "count");
+    const auto both = ReadNumbers(*count, cpath, 2);
+    if (!both) return std::nullopt;
+    const double c = (*both)[axis];
+    if (!(c >= 2.0) || c != std::floor(c) || c > static_cast<double>(kMaxObserversPerSet)) {
+      errors_.Add(Where(*count), cpath + "[" + std::to_string(axis) + "]",
+                  "a whole number of points >= 2", FormatNumber(c));
+      return std::nullopt;
+    }
+    n = static_cast<std::size_t>(c);
+    step = (hi - lo) / static_cast<double>(n - 1);
+  }
+  std::vector<double> values(n);
+  for (std::size_t i = 0; i < n; ++i)
+    values[i] = units_.Length(lo + static_cast<double>(i) * step) + offset;  // converted to m here
+  return values;
+}
+
+void ConfigParser::ReadGrid(const toml::table& table, const std::string& path,
+                            const RotorCase& rotor_case, ObserverSet& set) {
+  CheckKeys(table, path, {"name", "type", "x", "y", "spacing", "count", "height",
+                          "centre_on_hub", "max_points"});
+  const std::string unit = units_.metre_per_length == 1.0 ? "m" : "ft";
+  double cx = 0.0, cy = 0.0;
+  if (const toml::node* centre = table.get("centre_on_hub")) {
+    if (!centre->is_boolean()) {
+      errors_.Add(Where(*centre), KeyPath(path, "centre_on_hub"), "true or false", Describe(*centre));
+    } else if (centre->as_boolean()->get()) {
+      // The hub's ground point: rotor 1's hub at t = 0.
+      cx = rotor_case.rotors[0].hub_position[0];
+      cy = rotor_case.rotors[0].hub_position[1];
+    }
+  }
+  const auto x = ReadAxis(table, path, "x", 0, cx, unit);
+  const auto y = ReadAxis(table, path, "y", 1, cy, unit);
+  const double height = ReadNumber(table, path, "height", false, unit).value_or(0.0);
+  const double limit = ReadNumber(table, path, "max_points", false, "")
+                           .value_or(static_cast<double>(kMaxObserversPerSet));
+  if (!x || !y) return;
+  const double points = static_cast<double>(x->size()) * static_cast<double>(y->size());
+  if (points > std::min(limit, static_cast<double>(kMaxObserversPerSet))) {
+    errors_.Add(Where(table), KeyPath(path, "max_points"),
+                "a grid of at most " + FormatNumber(std::min(limit, static_cast<double>(kMaxObserversPerSet))) +
+                    " points",
+                std::to_string(x->size()) + " x " + std::to_string(y->size()) + " = " + FormatNumber(points));
+    return;
+  }
+  set.kind = ObserverSetKind::kGrid;
+  set.x = *x;
+  set.y = *y;
+  set.z = units_.Length(height);  // converted to m here
+}
+
+void ConfigParser::ReadSphere(const toml::table& table, const std::string& path,
+                              const RotorCase& rotor_case, bool hemisphere, ObserverSet& set) {
+  CheckKeys(table, path, {"name", "type", "radius", "azimuths", "elevations", "centre"});
+  const std::string unit = units_.metre_per_length == 1.0 ? "m" : "ft";
+  const auto radius = ReadNumber(table, path, "radius", true, unit);
+  const auto azimuths = ReadInteger(table, path, "azimuths", true, 1);
+  const auto elevations = ReadInteger(table, path, "elevations", true, 1);
+  const auto centre = ReadVec3(table, path, "centre", false, unit);
+  if (radius && !(*radius > 0.0)) {
+    errors_.Add(Where(*table.get("radius")), KeyPath(path, "radius"), "a radius > 0", FormatNumber(*radius));
+    return;
+  }
+  if (!radius || !azimuths || !elevations) return;
+  set.kind = ObserverSetKind::kSphere;
+  set.radius = units_.Length(*radius);  // converted to m here
+  if (centre) {
+    for (int i = 0; i < 3; ++i) set.centre[i] = units_.Length((*centre)[i]);  // to m here
+  } else {
+    set.centre = rotor_case.rotors[0].hub_position;  // the hub of rotor 1 at t = 0
+  }
+  for (std::int64_t i = 0; i < *azimuths; ++i)
+    set.azimuth.push_back(2.0 * kPi * static_cast<double>(i) / static_cast<double>(*azimuths));
+  // Hemisphere: the lower half, from the horizon (0) to the nadir (-90 deg),
+  // the shape hemisphere-based footprint tools take; sphere: -90 to +90 deg.
+  const double lo = -kHalfPi, hi = hemisphere ? 0.0 : kHalfPi;
+  for (std::int64_t i = 0; i < *elevations; ++i) {
+    set.elevation.push_back(*elevations == 1 ? (hemisphere ? 0.0 : 0.0)
+                                             : hi - (hi - lo) * static_cast<double>(i) /
+                                                        static_cast<double>(*elevations - 1));
+  }
+}
+
+void ConfigParser::ReadPointsFile(const toml::table& table, const std::string& path,
+                                  ObserverSet& set) {
+  const toml::node* node = table.get("file");
+  const std::string key_path = KeyPath(path, "file");
+  const auto name = ReadString(table, path, "file", true);
+  if (!name) return;
+  // Relative to the case file's directory.
+  std::string file = *name;
+  if (!file.empty() && file[0] != '/') {
+    const auto slash = file_.find_last_of('/');
+    if (slash != std::string::npos) file = file_.substr(0, slash + 1) + file;
+  }
+  std::string text;
+  try {
+    text = ReadInputFile(file);
+  } catch (const InputError& e) {
+    errors_.Add(Where(*node), key_path, "a readable CSV file of x, y, z", e.what());
+    return;
+  }
+  // Header: x, y, z and optionally units (per row: m or ft); other columns ignored.
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+    start = end + 1;
+  }
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::size_t a = 0;
+    while (true) {
+      const std::size_t b = line.find(',', a);
+      std::string cell = line.substr(a, b == std::string::npos ? std::string::npos : b - a);
+      const auto first = cell.find_first_not_of(" \t"), last = cell.find_last_not_of(" \t");
+      cells.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
+      if (b == std::string::npos) break;
+      a = b + 1;
+    }
+    return cells;
+  };
+  const std::vector<std::string> header = lines.empty() ? std::vector<std::string>{} : split(lines[0]);
+  int col[4] = {-1, -1, -1, -1};
+  const char* names[4] = {"x", "y", "z", "units"};
+  for (int c = 0; c < static_cast<int>(header.size()); ++c)
+    for (int k = 0; k < 4; ++k)
+      if (header[c] == names[k]) col[k] = c;
+  for (int k = 0; k < 3; ++k) {
+    if (col[k] < 0) {
+      errors_.Add(file + ":1", "header of " + key_path,
+                  "columns x, y, z (and optionally units)",
+                  "no column \"" + std::string(names[k]) + "\"");
+      return;
+    }
+  }
+  for (std::size_t l = 1; l < lines.size(); ++l) {
+    if (lines[l].find_first_not_of(" \t") == std::string::npos) continue;
+    const std::vector<std::string> cells = split(lines[l]);
+    const std::string where = file + ":" + std::to_string(l + 1);
+    double factor = units_.metre_per_length;
+    if (col[3] >= 0) {
+      const std::string u = col[3] < static_cast<int>(cells.size()) ? cells[col[3]] : "";
+      if (u == "m") factor = 1.0;
+      else if (u == "ft") factor = kMetrePerFoot;
+      else {
+        errors_.Add(where, "units", "\"m\" or \"ft\"", "\"" + u + "\"");
+        continue;
+      }
+    }
+    Vec3 p{};
+    bool ok = true;
+    for (int k = 0; k < 3 && ok; ++k) {
+      const std::string cell = col[k] < static_cast<int>(cells.size()) ? cells[col[k]] : "";
+      double v = 0.0;
+      const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (cell.empty() || r.ec != std::errc() || r.ptr != cell.data() + cell.size() || !std::isfinite(v)) {
+        errors_.Add(where + ":" + std::to_string(col[k] + 1), names[k], "a finite number",
+                    "\"" + cell + "\"");
+        ok = false;
+      }
+      p[k] = v * factor;  // converted to m here
+    }
+    if (ok) set.points.push_back(p);
+    if (set.points.size() > kMaxObserversPerSet) {
+      errors_.Add(where, key_path, "at most " + std::to_string(kMaxObserversPerSet) + " points",
+                  "more");
+      return;
+    }
+  }
+  if (set.points.empty()) errors_.Add(file, key_path, "at least one point", "none");
+}
+
+void ConfigParser::ReadObserverSet(const toml::table& table, int index, RotorCase& rotor_case) {
+  const std::string path = "observer_set[" + std::to_string(index) + "]";
+  ObserverSet set;
+  set.origin = Where(table) + ": " + path;
+  const auto name = ReadString(table, path, "name", true);
+  const auto type = ReadString(table, path, "type", true);
+  if (name) {
+    // The name becomes an HDF5 group: keep it a plain identifier.
+    const bool plain = !name->empty() && std::all_of(name->begin(), name->end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    });
+    bool taken = *name == "points" && !rotor_case.observers.empty();
+    for (const ObserverSet& other : rotor_case.observer_sets) taken = taken || other.name == *name;
+    if (!plain || taken) {
+      errors_.Add(Where(*table.get("name")), KeyPath(path, "name"),
+                  "a unique name of letters, digits, _ and -" +
+                      std::string(taken ? " (\"points\" is the observers list)" : ""),
+                  "\"" + *name + "\"");
+    }
+    set.name = *name;
+  }
+  if (!type) return;
+  if (*type == "grid") {
+    ReadGrid(table, path, rotor_case, set);
+  } else if (*type == "sphere" || *type == "hemisphere") {
+    ReadSphere(table, path, rotor_case, *type == "hemisphere", set);
+  } else if (*type == "list") {
+    CheckKeys(table, path, {"name", "type", "points", "file"});
+    set.kind = ObserverSetKind::kList;
+    const toml::node* points = table.get("points");
+    if ((points != nullptr) == table.contains("file")) {
+      errors_.Add(Where(table), KeyPath(path, "points"),
+                  "either points = [[x, y, z], ...] or file = \"points.csv\"",
+                  points ? "both" : "neither");
+    } else if (points) {
+      const toml::array* array = points->as_array();
+      if (!array || array->empty()) {
+        errors_.Add(Where(*points), KeyPath(path, "points"), "a non-empty array of [x, y, z]",
+                    Describe(*points));
+      } else {
+        for (std::size_t j = 0; j < array->size(); ++j) {
+          const auto xyz = ReadNumbers(*array->get(j), KeyPath(path, "points") + "[" + std::to_string(j) + "]", 3);
+          if (xyz) {
+            set.points.push_back({units_.Length((*xyz)[0]), units_.Length((*xyz)[1]),
+                                  units_.Length((*xyz)[2])});  // converted to m here
+          }
+        }
+      }
+    } else {
+      ReadPointsFile(table, path, set);
+    }
+  } else {
+    errors_.Add(Where(*table.get("type")), KeyPath(path, "type"),
+                "\"grid\", \"sphere\", \"hemisphere\" or \"list\"", "\"" + *type + "\"");
+    return;
+  }
+  if (set.size() > 0) rotor_case.observer_sets.push_back(std::move(set));
+}
+
+}  // namespace heron
