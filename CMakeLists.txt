@@ -64,6 +64,9 @@ add_library(heron_core STATIC
   src/report.cpp
   src/georeference.cpp
   src/export.cpp
+  src/results_reader.cpp
+  src/raster.cpp
+  src/gis_writer.cpp
   src/version.cpp
 )
 add_library(heron::core ALIAS heron_core)
