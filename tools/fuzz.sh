@@ -32,14 +32,16 @@ mkdir -p "$out/obj" "$out/artifacts"
 sanitize=(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 cxxflags=(-std=c++20 -O1 -g "${sanitize[@]}" -Iinclude $(pkg-config --cflags tomlplusplus gdal))
 # georeference: the TOML reader checks an EPSG code through GDAL/PROJ.
-sources=(error azimuth_series rotor_case georeference deck_reader config_reader)
+sources=(error azimuth_series rotor_case georeference deck_reader config_reader toml_keys
+         observer_set_reader)
 objects=()
 for s in "${sources[@]}"; do
   obj="$out/obj/$s.o"
   objects+=("$obj")
-  # Rebuilt when the source, a project header or the flags change (by content,
-  # not time stamps: a shared file system's clock may differ from this one's).
-  sum=$(cat "src/$s.cpp" include/heron/*.hpp | sha1sum | cut -d' ' -f1)-$(echo "${cxxflags[*]}" | sha1sum | cut -c1-8)
+  # Rebuilt when the source, a header (public or in src/) or the flags change
+  # (by content, not time stamps: a shared file system's clock may differ from
+  # this one's).
+  sum=$(cat "src/$s.cpp" include/heron/*.hpp src/*.hpp | sha1sum | cut -d' ' -f1)-$(echo "${cxxflags[*]}" | sha1sum | cut -c1-8)
   if [ ! -f "$obj" ] || [ "$(cat "$obj.sum" 2>/dev/null)" != "$sum" ]; then
     echo "fuzz: compiling src/$s.cpp" >&2
     "$cxx" "${cxxflags[@]}" -fsanitize=fuzzer-no-link -c "src/$s.cpp" -o "$obj"
