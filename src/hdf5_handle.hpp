@@ -1,6 +1,7 @@
-// The HDF5 C API as the writer, the sweep merger and the exporter use it:
-// identifiers that close themselves, failures reported once as exceptions
-// that name what failed, and whole attributes written and read in one call.
+// One way of using the HDF5 C API for everything that writes or reads HDF5
+// (results writer, sweep merger, exporter): identifiers that close
+// themselves, failures reported once as exceptions that name what failed,
+// and whole attributes written and read in one call.
 //
 //   const Hdf5Checker check("cannot write " + path, true);
 //   Hdf5Handle file(check.Check(H5Fcreate(...), "create"), H5Fclose);
