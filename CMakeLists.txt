@@ -50,6 +50,8 @@ add_library(heron_core STATIC
   src/rotor_case.cpp
   src/deck_reader.cpp
   src/config_reader.cpp
+  src/toml_keys.cpp
+  src/observer_set_reader.cpp
   src/georeference.cpp
   src/options.cpp
   # phase one
@@ -70,14 +72,19 @@ add_library(heron_core STATIC
   src/levels.cpp
   # sinks
   src/output_file.cpp
+  src/hdf5_handle.cpp
   src/hdf5_sink.cpp
   src/csv_sink.cpp
   src/report.cpp
   src/sinks.cpp
   src/version.cpp
-  # drivers beside `heron run`
+  # heron sweep
   src/sweep.cpp
+  # heron export: results file -> raster -> GeoTIFF and contours
   src/export.cpp
+  src/results_reader.cpp
+  src/raster.cpp
+  src/gis_writer.cpp
 )
 add_library(heron::core ALIAS heron_core)
 # HERON_MPI: the distributed driver (mpirun heron run/sweep), on parallel HDF5.
