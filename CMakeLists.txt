@@ -98,11 +98,11 @@ if(HERON_NATIVE)
   target_compile_options(heron_core PUBLIC -march=native)
 endif()
 
-# Phase II's vectorised loops (src/acoustics_simd.cpp), compiled once per
+# Phase II's vectorised loops (src/simd/kernels.cpp), compiled once per
 # x86-64 instruction-set level and chosen at run time (src/acoustics.cpp), so
 # the default build uses AVX2 or AVX-512 where the CPU has them and gives
 # the same bits everywhere: no FMA contraction, and AVX-512F does not imply
-# FMA (src/acoustics_simd.hpp). HERON_NATIVE builds one level, "native", for
+# FMA (src/simd/kernels.hpp). HERON_NATIVE builds one level, "native", for
 # this machine only (FMA allowed: its results may differ in the last bits).
 if(HERON_NATIVE)
   set(HERON_SIMD_LEVELS native)
@@ -117,7 +117,7 @@ else()
   set(HERON_SIMD_FLAGS_generic "")
 endif()
 foreach(level IN LISTS HERON_SIMD_LEVELS)
-  add_library(heron_simd_${level} OBJECT src/acoustics_simd.cpp)
+  add_library(heron_simd_${level} OBJECT src/simd/kernels.cpp)
   target_compile_features(heron_simd_${level} PRIVATE cxx_std_20)
   target_compile_definitions(heron_simd_${level} PRIVATE HERON_SIMD_LEVEL=${level})
   target_compile_options(heron_simd_${level} PRIVATE -fno-math-errno

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "acoustics_simd.hpp"
+#include "simd/kernels.hpp"
 
 namespace heron {
 
@@ -361,7 +361,7 @@ void Heron1Spectrum(const Rotor& rotor, const Heron1Coefficients& coefficients, 
         const double psi_b = rotor.psi0 + 2.0 * kPi * b / B;  // item 17
         double tau1 = hub.tau0;  // the hub's propagation time starts the first station
         for (int n = 0; n < N; ++n) {
-          // The iteration of Heron1History (src/acoustics_simd.cpp; statements 210-260).
+          // The iteration of Heron1History (src/simd/kernels.cpp; statements 210-260).
           int kk = 1;
           bool done = false;
           for (int iter = 1; !done; ++iter) {

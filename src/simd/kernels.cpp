@@ -1,11 +1,11 @@
 // The vectorised sample loops of Phase II, compiled once per instruction-set
 // level (HERON_SIMD_LEVEL names the namespace; CMakeLists.txt sets it with
-// the level's -m flags). See src/acoustics_simd.hpp for why every level
+// the level's -m flags). See src/simd/kernels.hpp for why every level
 // gives the same bits, and why nothing here may have external linkage but
 // the two entry points: only compiler builtins are called (no std::
 // function or template, whose out-of-line copies the linker would share).
 
-#include "acoustics_simd.hpp"
+#include "kernels.hpp"
 
 #include <cstdint>
 

@@ -1,5 +1,5 @@
 // Private to src/: the vectorised sample loops of the two Phase II kernels,
-// compiled once per x86-64 instruction-set level (src/acoustics_simd.cpp,
+// compiled once per x86-64 instruction-set level (src/simd/kernels.cpp,
 // see CMakeLists.txt) and chosen at run time by src/acoustics.cpp.
 //
 // Bitwise identical at every level: each lane performs the same IEEE
@@ -7,7 +7,7 @@
 // contraction: -ffp-contract=off, and AVX-512F does not imply FMA), and the
 // source-time sums are reduced over kLogicalLanes = 8 accumulators at every
 // level, so the order of the additions does not depend on the width either.
-// tests/unit/simd_levels_test.cpp checks it on every level the CPU has.
+// tests/physics/simd_levels_test.cpp checks it on every level the CPU has.
 //
 // Only plain structs and pointers cross this boundary. The per-level
 // objects must define no inline or template function with external linkage:
