@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "simd/compact_f1a.hpp"
 #include "simd/kernels.hpp"
 
 namespace heron {
@@ -31,6 +32,22 @@ inline void AccumulateHarmonics(double theta, double w, int K, double* C, double
 }
 
 }  // namespace
+
+double CompactLoadingPressure(const double r_vec[3], double r, const double v[3], const double a[3],
+                              const double l[3], const double ld[3], double c0, double* doppler) {
+  using f1a::Triple;
+  const double inv_r = 1.0 / r, inv_c = 1.0 / c0;
+  const Triple<double> n{r_vec[0] * inv_r, r_vec[1] * inv_r, r_vec[2] * inv_r};
+  const Triple<double> vel{v[0], v[1], v[2]}, acc{a[0], a[1], a[2]};
+  const Triple<double> load{l[0], l[1], l[2]}, load_rate{ld[0], ld[1], ld[2]};
+  // This path's arrangements of M^2, 1 / D and the last factor
+  // (src/simd/compact_f1a.hpp).
+  const double M2 = f1a::Dot(vel, vel) * inv_c * inv_c;
+  const f1a::Projections<double> q = f1a::UnitProjections(n, vel, acc, load, load_rate, inv_c, M2);
+  const double D = 1.0 - f1a::MachAlong(n, vel, inv_c), inv_D = 1.0 / D;
+  *doppler = D;
+  return f1a::LoadingSum(q, inv_r, inv_D, inv_c) * inv_D * inv_D / (4.0 * kPi);
+}
 
 HubRetardation RetardHub(const Rotor& rotor, const Vec3& observer, double c0) {
   const double* V = rotor.hub_velocity.data();

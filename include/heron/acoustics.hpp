@@ -42,24 +42,10 @@ struct KernelDiagnostics {
 // r (EQUATIONS.md; report eqs. 1 + 2):
 //   4 pi p = ldot_r / (c r D^2) + (l_r (1 - M^2) / D - l_M) / (r^2 D^2)
 //            + l_r Mdot_r / (c r D^3),       D = 1 - M_r.
-// Returns p (Pa); *doppler receives D.
-inline double CompactLoadingPressure(const double r_vec[3], double r, const double v[3],
-                                     const double a[3], const double l[3], const double ld[3],
-                                     double c0, double* doppler) {
-  const double inv_r = 1.0 / r, inv_c = 1.0 / c0;
-  const double nx = r_vec[0] * inv_r, ny = r_vec[1] * inv_r, nz = r_vec[2] * inv_r;
-  const double Mr = (nx * v[0] + ny * v[1] + nz * v[2]) * inv_c;
-  const double M2 = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) * inv_c * inv_c;
-  const double Mdot_r = (nx * a[0] + ny * a[1] + nz * a[2]) * inv_c;
-  const double l_r = nx * l[0] + ny * l[1] + nz * l[2];
-  const double ldot_r = nx * ld[0] + ny * ld[1] + nz * ld[2];
-  const double l_M = (l[0] * v[0] + l[1] * v[1] + l[2] * v[2]) * inv_c;
-  const double D = 1.0 - Mr, inv_D = 1.0 / D;
-  *doppler = D;
-  const double far = (ldot_r + l_r * Mdot_r * inv_D) * inv_c * inv_r;
-  const double near = (l_r * (1.0 - M2) * inv_D - l_M) * inv_r * inv_r;
-  return (far + near) * inv_D * inv_D / (4.0 * kPi);
-}
+// Returns p (Pa); *doppler receives D. The vectorised kernels evaluate the
+// same terms (src/simd/compact_f1a.hpp).
+double CompactLoadingPressure(const double r_vec[3], double r, const double v[3], const double a[3],
+                              const double l[3], const double ld[3], double c0, double* doppler);
 
 // The hub's propagation time tau_0 to the nominal observer, its retarded
 // position and Mach number toward the observer (list items 8-14 with

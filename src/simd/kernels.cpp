@@ -2,12 +2,15 @@
 // level (HERON_SIMD_LEVEL names the namespace; CMakeLists.txt sets it with
 // the level's -m flags). See src/simd/kernels.hpp for why every level
 // gives the same bits, and why nothing here may have external linkage but
-// the two entry points: only compiler builtins are called (no std::
-// function or template, whose out-of-line copies the linker would share).
+// the two entry points: only compiler builtins and the internal-linkage
+// templates of compact_f1a.hpp are called (no std:: function or template,
+// whose out-of-line copies the linker would share).
 
 #include "kernels.hpp"
 
 #include <cstdint>
+
+#include "compact_f1a.hpp"
 
 #ifndef HERON_SIMD_LEVEL
 #error "HERON_SIMD_LEVEL (sse2, avx2, avx512, native or generic) must be defined by the build"
@@ -118,7 +121,7 @@ void SourceTimeAccumulate(const SourceTimeInputs& in, int K, double* __restrict 
   const double bx = in.b[0], by = in.b[1], bz = in.b[2];
   const double c0 = in.c0, w = in.w, u_ref = in.u_ref, dtau = in.dtau;
   const double c2mV2 = c0 * c0 - (Vx * Vx + Vy * Vy + Vz * Vz), inv_c2mV2 = 1.0 / c2mV2;
-  const double inv_c = 1.0 / c0, inv_4pi = 1.0 / (4.0 * kPi);
+  const double inv_c = 1.0 / c0, inv_c2 = inv_c * inv_c, inv_4pi = 1.0 / (4.0 * kPi);
   VecD lane;
   for (int l = 0; l < kLanes; ++l) lane[l] = l;
   const int N = in.num_samples;
@@ -155,24 +158,22 @@ void SourceTimeAccumulate(const SourceTimeInputs& in, int K, double* __restrict 
         const VecD wV = wx * Vx + wy * Vy + wz * Vz, ww = wx * wx + wy * wy + wz * wz;
         const VecD u = (wV + Sqrt(wV * wV + ww * c2mV2)) * inv_c2mV2;
         const VecD r = c0 * u, inv_r = 1.0 / r;
-        const VecD nx = (wx + Vx * u) * inv_r, ny = (wy + Vy * u) * inv_r, nz = (wz + Vz * u) * inv_r;
-        // Compact F1A, as CompactLoadingPressure (include/heron/acoustics.hpp).
-        const VecD svx = Load(vx + q), svy = Load(vy + q), svz = Load(vz + q);
-        const VecD slx = Load(lx + q), sly = Load(ly + q), slz = Load(lz + q);
-        const VecD Mr = (nx * svx + ny * svy + nz * svz) * inv_c;
-        const VecD M2 = (svx * svx + svy * svy + svz * svz) * (inv_c * inv_c);
-        const VecD Mdot_r = (nx * Load(ax + q) + ny * Load(ay + q) + nz * Load(az + q)) * inv_c;
-        const VecD l_r = nx * slx + ny * sly + nz * slz;
-        const VecD ldot_r = nx * Load(ldx + q) + ny * Load(ldy + q) + nz * Load(ldz + q);
-        const VecD l_M = (slx * svx + sly * svy + slz * svz) * inv_c;
+        const f1a::Triple<VecD> n{(wx + Vx * u) * inv_r, (wy + Vy * u) * inv_r, (wz + Vz * u) * inv_r};
+        // Compact F1A along the unit n; this loop's M^2 and 1 / D
+        // (compact_f1a.hpp).
+        const f1a::Triple<VecD> sv{Load(vx + q), Load(vy + q), Load(vz + q)};
+        const f1a::Triple<VecD> sa{Load(ax + q), Load(ay + q), Load(az + q)};
+        const f1a::Triple<VecD> sl{Load(lx + q), Load(ly + q), Load(lz + q)};
+        const f1a::Triple<VecD> sld{Load(ldx + q), Load(ldy + q), Load(ldz + q)};
+        const f1a::Projections<VecD> pr =
+            f1a::UnitProjections(n, sv, sa, sl, sld, inv_c, f1a::Dot(sv, sv) * inv_c2);
         // dt / dtau = (1 - M_r) / (1 - M_o,r), with M_o,r = n.V / c of the
         // observer, which moves with the hub; one division gives both inverses.
-        const VecD D = 1.0 - Mr, E = 1.0 - (nx * Vx + ny * Vy + nz * Vz) * inv_c;
+        const VecD D = 1.0 - f1a::MachAlong(n, sv, inv_c),
+                   E = 1.0 - (n.x * Vx + n.y * Vy + n.z * Vz) * inv_c;
         const VecD inv_DE = 1.0 / (D * E), inv_D = E * inv_DE;
-        const VecD far = (ldot_r + l_r * Mdot_r * inv_D) * inv_c * inv_r;
-        const VecD near = (l_r * (1.0 - M2) * inv_D - l_M) * inv_r * inv_r;
         // p dt / dtau, p = (far + near) / (4 pi D^2).
-        const VecD weight = (far + near) * inv_DE * inv_4pi;
+        const VecD weight = f1a::LoadingSum(pr, inv_r, inv_D, inv_c) * inv_DE * inv_4pi;
         SinCosVec(w * ((q + lane) * dtau + (u - u_ref)), s1[b], c1[b]);
         min_d = Min(min_d, D);
         min_r = Min(min_r, r);
@@ -515,20 +516,15 @@ void Heron1History(const Heron1Inputs& in, double* history, double* min_doppler,
         const VecD rx = (bx + Vx * t1) - X, ry = (by + Vy * t1) - Y, rz = (bz + Vz * t1) - Z;
         const VecD r = Sqrt(rx * rx + ry * ry + rz * rz);
         // Compact F1A with unnormalised projections; r D = r - r.v / c, one
-        // division gives 1 / r and 1 / D.
-        const VecD rv = rx * vX + ry * vY + rz * vZ;
-        const VecD ra = rx * aX + ry * aY + rz * aZ;
-        const VecD rl = rx * lX + ry * lY + rz * lZ;
-        const VecD rd = rx * dX + ry * dY + rz * dZ;
-        const VecD M2 = (vX * vX + vY * vY + vZ * vZ) * inv_c2;
-        const VecD l_M = (lX * vX + lY * vY + lZ * vZ) * inv_c;
-        const VecD rD = r - rv * inv_c;
+        // division gives 1 / r and 1 / D (compact_f1a.hpp).
+        const f1a::Triple<VecD> rvec{rx, ry, rz}, sv{vX, vY, vZ}, sa{aX, aY, aZ};
+        const f1a::Triple<VecD> sl{lX, lY, lZ}, sld{dX, dY, dZ};
+        const VecD rD = r - f1a::Dot(rvec, sv) * inv_c;
         const VecD q_inv = 1.0 / (r * rD);
         const VecD inv_r = rD * q_inv, inv_D = r * r * q_inv;
-        const VecD l_r = rl * inv_r, ldot_r = rd * inv_r, Mdot_r = ra * inv_r * inv_c;
-        const VecD far = (ldot_r + l_r * Mdot_r * inv_D) * inv_c * inv_r;
-        const VecD near = (l_r * (1.0 - M2) * inv_D - l_M) * inv_r * inv_r;
-        Store(p_station + q, (far + near) * inv_D * inv_D * inv_4pi);
+        const f1a::Projections<VecD> pr =
+            f1a::ScaledProjections(rvec, inv_r, sv, sa, sl, sld, inv_c, f1a::Dot(sv, sv) * inv_c2);
+        Store(p_station + q, f1a::LoadingSum(pr, inv_r, inv_D, inv_c) * inv_D * inv_D * inv_4pi);
         min_d = Min(min_d, rD * inv_r);
         min_r = Min(min_r, r);
       }
