@@ -8,7 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "acoustics_simd.hpp"
+#include "simd/compact_f1a.hpp"
+#include "simd/kernels.hpp"
 
 namespace heron {
 
@@ -31,6 +32,22 @@ inline void AccumulateHarmonics(double theta, double w, int K, double* C, double
 }
 
 }  // namespace
+
+double CompactLoadingPressure(const double r_vec[3], double r, const double v[3], const double a[3],
+                              const double l[3], const double ld[3], double c0, double* doppler) {
+  using f1a::Triple;
+  const double inv_r = 1.0 / r, inv_c = 1.0 / c0;
+  const Triple<double> n{r_vec[0] * inv_r, r_vec[1] * inv_r, r_vec[2] * inv_r};
+  const Triple<double> vel{v[0], v[1], v[2]}, acc{a[0], a[1], a[2]};
+  const Triple<double> load{l[0], l[1], l[2]}, load_rate{ld[0], ld[1], ld[2]};
+  // This path's arrangements of M^2, 1 / D and the last factor
+  // (src/simd/compact_f1a.hpp).
+  const double M2 = f1a::Dot(vel, vel) * inv_c * inv_c;
+  const f1a::Projections<double> q = f1a::UnitProjections(n, vel, acc, load, load_rate, inv_c, M2);
+  const double D = 1.0 - f1a::MachAlong(n, vel, inv_c), inv_D = 1.0 / D;
+  *doppler = D;
+  return f1a::LoadingSum(q, inv_r, inv_D, inv_c) * inv_D * inv_D / (4.0 * kPi);
+}
 
 HubRetardation RetardHub(const Rotor& rotor, const Vec3& observer, double c0) {
   const double* V = rotor.hub_velocity.data();
@@ -361,7 +378,7 @@ void Heron1Spectrum(const Rotor& rotor, const Heron1Coefficients& coefficients, 
         const double psi_b = rotor.psi0 + 2.0 * kPi * b / B;  // item 17
         double tau1 = hub.tau0;  // the hub's propagation time starts the first station
         for (int n = 0; n < N; ++n) {
-          // The iteration of Heron1History (src/acoustics_simd.cpp; statements 210-260).
+          // The iteration of Heron1History (src/simd/kernels.cpp; statements 210-260).
           int kk = 1;
           bool done = false;
           for (int iter = 1; !done; ++iter) {
