@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "hdf5_handle.hpp"
 #include "heron/georeference.hpp"
 #include "heron/output_file.hpp"
 #include "heron/sinks.hpp"
@@ -34,47 +35,7 @@ constexpr double kFill = 9.969209968386869e36;
 // A level as stored: no level (-infinity, heron/levels.hpp) is the fill value.
 double Stored(double level_db) { return std::isfinite(level_db) ? level_db : kFill; }
 
-// Owns one HDF5 identifier and closes it with the matching H5?close.
-class Handle {
- public:
-  Handle() = default;
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  Handle(Handle&& other) noexcept
-      : id_(std::exchange(other.id_, H5I_INVALID_HID)), close_(other.close_) {}
-  Handle& operator=(Handle&& other) noexcept {
-    if (this != &other) {
-      Reset();
-      id_ = std::exchange(other.id_, H5I_INVALID_HID);
-      close_ = other.close_;
-    }
-    return *this;
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  ~Handle() { Reset(); }
-  void Reset() {
-    if (id_ >= 0 && close_ != nullptr) close_(id_);
-    id_ = H5I_INVALID_HID;
-  }
-  operator hid_t() const { return id_; }
-
- private:
-  hid_t id_ = H5I_INVALID_HID;
-  herr_t (*close_)(hid_t) = nullptr;
-};
-
-// The most specific message on HDF5's error stack.
-std::string HdfReason() {
-  std::string reason;
-  H5Ewalk2(
-      H5E_DEFAULT, H5E_WALK_UPWARD,
-      [](unsigned n, const H5E_error2_t* e, void* data) -> herr_t {
-        if (n == 0 && e->desc != nullptr) *static_cast<std::string*>(data) = e->desc;
-        return 0;
-      },
-      &reason);
-  return reason.empty() ? "HDF5 library error" : reason;
-}
+using Handle = Hdf5Handle;
 
 std::string SourceTag(const RotorSpectra& s) {
   if (s.members.size() == 1) return "rotor" + std::to_string(s.members[0] + 1);
@@ -127,20 +88,16 @@ struct Hdf5Sink::State {
     created = false;
   }
 
-  hid_t Check(hid_t result, const std::string& what) const {
-    if (result < 0) throw std::runtime_error("cannot write " + target + ": " + what + ": " + HdfReason());
-    return result;
-  }
+  Hdf5Checker checker{"cannot write " + target, true};
+  hid_t Check(hid_t result, const std::string& what) const { return checker.Check(result, what); }
   void StringAttribute(hid_t obj, const char* name, const std::string& value) const {
-    Check(H5LTset_attribute_string(obj, ".", name, value.c_str()), std::string("attribute ") + name);
+    checker.WriteStringAttribute(obj, name, value);
   }
   void IntAttribute(hid_t obj, const char* name, const std::vector<int>& values) const {
-    Check(H5LTset_attribute_int(obj, ".", name, values.data(), values.size()),
-          std::string("attribute ") + name);
+    checker.WriteIntAttribute(obj, name, values);
   }
   void DoubleAttribute(hid_t obj, const char* name, const std::vector<double>& values) const {
-    Check(H5LTset_attribute_double(obj, ".", name, values.data(), values.size()),
-          std::string("attribute ") + name);
+    checker.WriteDoubleAttribute(obj, name, values);
   }
 
   // A chunked (and, unless compression is 0, deflated) dataset of doubles (or int32 when `integer`) with

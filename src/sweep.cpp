@@ -23,6 +23,7 @@
 
 #include <toml++/toml.h>
 
+#include "hdf5_handle.hpp"
 #include "heron/config_reader.hpp"
 #include "heron/error.hpp"
 #include "heron/output_file.hpp"
@@ -102,19 +103,9 @@ std::vector<SweepCase> ReadSweepList(const std::string& list_path) {
 // (DIMENSION_LIST, REFERENCE_LIST): those come out dangling. They are
 // deleted in the copy and the scales re-attached as in the source.
 
-struct Hid {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~Hid() {
-    if (id >= 0) close(id);
-  }
-  operator hid_t() const { return id; }
-};
+using Hid = Hdf5Handle;
 
-hid_t Check(hid_t result, const std::string& what) {
-  if (result < 0) throw std::runtime_error(what);
-  return result;
-}
+hid_t Check(hid_t result, const std::string& what) { return Hdf5Checker{}.Check(result, what); }
 
 // A dimension scale and, in the order they were attached (the order of its
 // REFERENCE_LIST), the datasets and dimensions it is attached to; paths are
@@ -198,7 +189,7 @@ void CopyCase(hid_t target, const std::string& case_file, const std::string& nam
 }
 
 void StringAttribute(hid_t obj, const char* name, const std::string& value, const std::string& what) {
-  Check(H5LTset_attribute_string(obj, ".", name, value.c_str()), what + ": attribute " + name);
+  Hdf5Checker(what).WriteStringAttribute(obj, name, value);
 }
 
 // Rank 0: the sweep file from the cases' files, in list order.
