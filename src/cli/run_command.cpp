@@ -15,6 +15,7 @@
 
 #ifdef HERON_WITH_MPI
 #include "mpi/distributed_run.hpp"
+#include "mpi/session.hpp"
 #endif
 
 namespace heron::cli {

@@ -136,7 +136,7 @@ class DistributedScheduler final : public BlockScheduler {
     timings_.wait_s += Now() - t0;
 
     EvaluatedBlock block;
-    for (const Piece& p : pieces) MergeConvergence(block.convergence, p.block.convergence, phase_one.options.mode);
+    for (const Piece& p : pieces) MergeConvergence(block.convergence, p.block.convergence, empty_.mode);
     t0 = Now();
     // Rank r writes the epoch's rows [rows r / P, rows (r + 1) / P).
     std::vector<std::size_t> bounds(ranks + 1);
