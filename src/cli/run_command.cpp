@@ -54,34 +54,37 @@ class Progress {
 
 }  // namespace
 
+void AddEvaluationOptions(CLI::App& command, std::string& mode, RunOptions& options, int& compression) {
+  command.add_option("--mode", mode, "exact (default) or heron1 (the 1969 algorithm)")
+      ->check(CLI::IsMember({"exact", "heron1"}));
+  command.add_flag("--as-printed", options.as_printed,
+                   "with --mode heron1: reproduce the two defects of the 1969 program");
+  command.add_option("--harmonics", options.harmonics, "exact mode: blade-passage harmonics reported (default 10)")
+      ->check(CLI::Range(1, 1000))
+      ->type_name("K");
+  command.add_option("--threads", options.threads, "worker threads per process, 0 = all cores (default)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("N");
+  command.add_option("--samples", options.samples,
+                     "exact mode: source samples per revolution, 0 = automatic (default)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("N");
+  command.add_option("--compression", compression,
+                     "deflate level of the HDF5 datasets, 0 = none (default 1: smaller and slower)")
+      ->check(CLI::Range(0, 9))
+      ->type_name("LEVEL");
+}
+
 void AddRunOptions(CLI::App& run, RunArguments& args) {
   run.add_option("CASE", args.case_path, "case file: *.toml, or a HERON 1 card deck")->required();
   run.add_option("-o,--output", args.hdf5_path, "write the results as HDF5 to OUT.h5")
       ->type_name("OUT.h5");
   run.add_option("--csv", args.csv_path, "write the results as CSV to OUT.csv")
       ->type_name("OUT.csv");
-  run.add_option("--mode", args.mode, "exact (default) or heron1 (the 1969 algorithm)")
-      ->check(CLI::IsMember({"exact", "heron1"}));
-  run.add_flag("--as-printed", args.options.as_printed,
-               "with --mode heron1: reproduce the two defects of the 1969 program");
-  run.add_option("--harmonics", args.options.harmonics,
-                 "exact mode: blade-passage harmonics reported (default 10)")
-      ->check(CLI::Range(1, 1000))
-      ->type_name("K");
-  run.add_option("--threads", args.options.threads, "worker threads, 0 = all cores (default)")
-      ->check(CLI::NonNegativeNumber)
-      ->type_name("N");
-  run.add_option("--samples", args.options.samples,
-                 "exact mode: source samples per revolution, 0 = automatic (default)")
-      ->check(CLI::NonNegativeNumber)
-      ->type_name("N");
   run.add_flag("--report", args.report,
                "print the report (in the style of the 1969 print) on stdout");
   run.add_flag("-q,--quiet", args.quiet, "no progress bar");
-  run.add_option("--compression", args.compression,
-                 "deflate level of the HDF5 datasets, 0 = none (default 1: smaller and slower)")
-      ->check(CLI::Range(0, 9))
-      ->type_name("LEVEL");
+  AddEvaluationOptions(run, args.mode, args.options, args.compression);
 #ifdef HERON_WITH_MPI
   run.add_option("--schedule", args.schedule,
                  "under mpirun: dynamic (default: a work queue) or static (blocks dealt round-robin)")

@@ -21,6 +21,10 @@ struct RunArguments {
   std::string schedule = "dynamic";           // MPI builds: how observer tasks go to the ranks
 };
 
+// The options `heron run` and `heron sweep` share: the algorithm, its
+// discretisation, the threads and the HDF5 compression.
+void AddEvaluationOptions(CLI::App& command, std::string& mode, RunOptions& options, int& compression);
+
 void AddRunOptions(CLI::App& run, RunArguments& args);
 
 // Runs the case (over MPI when built with it and started on more than one

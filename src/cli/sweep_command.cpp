@@ -1,5 +1,7 @@
 #include "cli/sweep_command.hpp"
 
+#include "cli/run_command.hpp"
+
 namespace heron::cli {
 
 void AddSweepOptions(CLI::App& sweep, SweepArguments& args) {
@@ -9,23 +11,7 @@ void AddSweepOptions(CLI::App& sweep, SweepArguments& args) {
       ->required();
   sweep.add_option("-o,--output", r.hdf5_path, "the HDF5 file (default: <LIST stem>.h5)")
       ->type_name("OUT.h5");
-  sweep.add_option("--mode", args.mode, "exact (default) or heron1 (the 1969 algorithm)")
-      ->check(CLI::IsMember({"exact", "heron1"}));
-  sweep.add_flag("--as-printed", r.options.as_printed,
-                 "with --mode heron1: reproduce the two defects of the 1969 program");
-  sweep.add_option("--harmonics", r.options.harmonics, "exact mode: harmonics reported (default 10)")
-      ->check(CLI::Range(1, 1000))
-      ->type_name("K");
-  sweep.add_option("--threads", r.options.threads, "worker threads per process, 0 = all cores")
-      ->check(CLI::NonNegativeNumber)
-      ->type_name("N");
-  sweep.add_option("--samples", r.options.samples, "exact mode: source samples per revolution, 0 = automatic")
-      ->check(CLI::NonNegativeNumber)
-      ->type_name("N");
-  sweep.add_option("--compression", r.compression,
-                   "deflate level of the HDF5 datasets, 0 = none (default 1: smaller and slower)")
-      ->check(CLI::Range(0, 9))
-      ->type_name("LEVEL");
+  AddEvaluationOptions(sweep, args.mode, r.options, r.compression);
   sweep.add_flag("-q,--quiet", r.quiet, "only errors and the final summary");
 }
 
