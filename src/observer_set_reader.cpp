@@ -159,7 +159,8 @@ void ConfigParser::ReadSphere(const toml::table& table, const std::string& path,
   // the shape hemisphere-based footprint tools take; sphere: -90 to +90 deg.
   const double lo = -kHalfPi, hi = hemisphere ? 0.0 : kHalfPi;
   for (std::int64_t i = 0; i < *elevations; ++i) {
-    set.elevation.push_back(*elevations == 1 ? (hemisphere ? 0.0 : 0.0)
+    // One elevation: the horizon, for either kind.
+    set.elevation.push_back(*elevations == 1 ? 0.0
                                              : hi - (hi - lo) * static_cast<double>(i) /
                                                         static_cast<double>(*elevations - 1));
   }
