@@ -47,7 +47,7 @@ add_library(heron_core STATIC
   src/error.cpp
   src/azimuth_series.cpp
   src/observers.cpp
-  src/rotor_case.cpp
+  src/case.cpp
   src/deck_reader.cpp
   src/config_reader.cpp
   src/toml_keys.cpp

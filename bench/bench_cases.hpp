@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "heron/deck_reader.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 #include "heron/units.hpp"
 
 #ifndef HERON_SOURCE_DIR
@@ -19,12 +19,12 @@
 namespace heron::bench {
 
 // The H-34 case of the report (configs/h151.deck) with its two sample observers.
-inline RotorCase H34() { return ReadDeck(std::string(HERON_SOURCE_DIR) + "/configs/h151.deck"); }
+inline Case H34() { return ReadDeck(std::string(HERON_SOURCE_DIR) + "/configs/h151.deck"); }
 
 // nx x ny ground observers (Z = 0) at `spacing_ft` centred under the hub's
 // nominal position (X_H, Y_H), row-major (x fastest). The origin strings stay
 // empty: errors then name the case file, and a 10^6 grid carries no strings.
-inline void SetGroundGrid(RotorCase& rc, int nx, int ny, double spacing_ft = 20.0) {
+inline void SetGroundGrid(Case& rc, int nx, int ny, double spacing_ft = 20.0) {
   const double h = spacing_ft * kMetrePerFoot;
   const Vec3& hub = rc.rotors[0].hub_position;
   rc.observers.clear();
@@ -39,8 +39,8 @@ inline void SetGroundGrid(RotorCase& rc, int nx, int ny, double spacing_ft = 20.
 
 // The first `count` observers of a 100 x 100 grid taken with a stride that
 // spreads them over the whole grid (for the slow 1969 baseline).
-inline void SetStridedGrid(RotorCase& rc, int count) {
-  RotorCase full = rc;
+inline void SetStridedGrid(Case& rc, int count) {
+  Case full = rc;
   SetGroundGrid(full, 100, 100);
   rc.observers.clear();
   const std::size_t stride = full.observers.size() / static_cast<std::size_t>(count);

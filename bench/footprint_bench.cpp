@@ -26,7 +26,7 @@ namespace {
 
 Mode ModeOf(std::int64_t arg) { return arg == 0 ? Mode::kExact : Mode::kHeron1; }
 
-void Run(benchmark::State& state, const RotorCase& rc, const RunOptions& options) {
+void Run(benchmark::State& state, const Case& rc, const RunOptions& options) {
   for (auto _ : state) {
     Footprint fp = EvaluateFootprint(rc, options);
     benchmark::DoNotOptimize(fp.rotors[0].p_cos_pa.data());
@@ -36,7 +36,7 @@ void Run(benchmark::State& state, const RotorCase& rc, const RunOptions& options
 }
 
 void BM_Footprint(benchmark::State& state) {
-  RotorCase rc = H34();
+  Case rc = H34();
   SetGroundGrid(rc, 100, 100);
   RunOptions options;
   options.mode = ModeOf(state.range(0));
@@ -50,7 +50,7 @@ BENCHMARK(BM_Footprint)
     ->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_Heron1BaselineGrid(benchmark::State& state) {
-  RotorCase rc = H34();
+  Case rc = H34();
   SetStridedGrid(rc, 100);
   for (auto _ : state) {
     BaselineSpectra b = Heron1BaselineRun(rc);
@@ -65,7 +65,7 @@ BENCHMARK(BM_Heron1BaselineGrid)->UseRealTime()->Unit(benchmark::kMillisecond)->
 // rotor: exact mode's finest table (first << 4 samples) and its four
 // subsampled levels; heron1 mode's coefficients and its 512-sample limit-scan table.
 void BM_PhaseOne(benchmark::State& state) {
-  const RotorCase rc = H34();
+  const Case rc = H34();
   const Rotor& rotor = rc.rotors[0];
   const Mode mode = ModeOf(state.range(0));
   for (auto _ : state) {
@@ -92,7 +92,7 @@ BENCHMARK(BM_PhaseOne)->ArgNames({"mode"})->Arg(0)->Arg(1)->UseRealTime()->Unit(
 
 // EvaluateFootprint with a single observer: Phase I plus one observer.
 void BM_FootprintOneObserver(benchmark::State& state) {
-  RotorCase rc = H34();
+  Case rc = H34();
   SetGroundGrid(rc, 1, 1);
   RunOptions options;
   options.mode = ModeOf(state.range(0));
@@ -102,7 +102,7 @@ void BM_FootprintOneObserver(benchmark::State& state) {
 BENCHMARK(BM_FootprintOneObserver)->ArgNames({"mode"})->Arg(0)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_SweepObservers(benchmark::State& state) {
-  RotorCase rc = H34();
+  Case rc = H34();
   const int J = static_cast<int>(state.range(1));
   SetGroundGrid(rc, 100, 100);
   rc.observers.resize(J);
@@ -116,14 +116,14 @@ BENCHMARK(BM_SweepObservers)
     ->ArgsProduct({{0, 1}, {100, 300, 1000, 3000, 10000}})
     ->UseRealTime()->Unit(benchmark::kMillisecond);
 
-RotorCase SweepCase() {
-  RotorCase rc = H34();
+Case SweepCase() {
+  Case rc = H34();
   SetGroundGrid(rc, 20, 20, 100.0);
   return rc;
 }
 
 void BM_SweepHarmonics(benchmark::State& state) {
-  const RotorCase rc = SweepCase();
+  const Case rc = SweepCase();
   RunOptions options;
   options.harmonics = static_cast<int>(state.range(0));
   options.threads = 1;
@@ -133,7 +133,7 @@ BENCHMARK(BM_SweepHarmonics)->ArgNames({"K"})->DenseRange(1, 9, 4)->Arg(10)->Arg
     ->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_SweepStations(benchmark::State& state) {
-  RotorCase rc = SweepCase();
+  Case rc = SweepCase();
   SetStations(rc.rotors[0], static_cast<int>(state.range(1)));
   RunOptions options;
   options.mode = ModeOf(state.range(0));
@@ -146,7 +146,7 @@ BENCHMARK(BM_SweepStations)
     ->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_SweepBlades(benchmark::State& state) {
-  RotorCase rc = SweepCase();
+  Case rc = SweepCase();
   SetBlades(rc.rotors[0], static_cast<int>(state.range(1)));
   RunOptions options;
   options.mode = ModeOf(state.range(0));

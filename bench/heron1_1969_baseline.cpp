@@ -165,7 +165,7 @@ void Heron1BaselineObserver(const Rotor& rotor, const Heron1Coefficients& coeffi
   }
 }
 
-BaselineSpectra Heron1BaselineRun(const RotorCase& rc, int h) {
+BaselineSpectra Heron1BaselineRun(const Case& rc, int h) {
   const Rotor& rotor = rc.rotors[h];
   const Heron1Coefficients coefficients = Heron1BaselinePhaseOne(rotor);
   BaselineSpectra out;

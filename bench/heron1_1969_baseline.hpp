@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "heron/coefficients.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron::bench {
 
@@ -42,6 +42,6 @@ void Heron1BaselineObserver(const Rotor& rotor, const Heron1Coefficients& coeffi
                             const Vec3& observer, double* C, double* S);
 
 // Phase I then Phase II of rotor `h` at every observer, serially.
-BaselineSpectra Heron1BaselineRun(const RotorCase& rotor_case, int h = 0);
+BaselineSpectra Heron1BaselineRun(const Case& rotor_case, int h = 0);
 
 }  // namespace heron::bench

@@ -24,7 +24,7 @@ namespace {
 void BM_SourceTimeKernel(benchmark::State& state) {
   const int K = static_cast<int>(state.range(0));
   const int N = static_cast<int>(state.range(1));
-  RotorCase rc = H34();
+  Case rc = H34();
   SetGroundGrid(rc, 100, 100);
   const Rotor& rotor = rc.rotors[0];
   const SourceTable table = BuildSourceTable(rotor, N, Geometry::kCorrect);
@@ -50,7 +50,7 @@ BENCHMARK(BM_SourceTimeKernel)
     ->Args({10, 256})->Args({10, 1024})->Args({10, 2048})->Args({10, 4096});
 
 void BM_Heron1Kernel(benchmark::State& state) {
-  RotorCase rc = H34();
+  Case rc = H34();
   SetGroundGrid(rc, 100, 100);
   const Rotor& rotor = rc.rotors[0];
   const Heron1Coefficients co = ComputeHeron1Coefficients(rotor, Geometry::kCorrect);
@@ -70,7 +70,7 @@ void BM_Heron1Kernel(benchmark::State& state) {
 BENCHMARK(BM_Heron1Kernel);
 
 void BM_Heron1Baseline(benchmark::State& state) {
-  RotorCase rc = H34();
+  Case rc = H34();
   SetGroundGrid(rc, 100, 100);
   const Rotor& rotor = rc.rotors[0];
   const Heron1Coefficients co = Heron1BaselinePhaseOne(rotor);

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   options.threads = argc > 4 ? std::atoi(argv[4]) : 0;
-  heron::RotorCase rc = heron::bench::H34();
+  heron::Case rc = heron::bench::H34();
   heron::bench::SetGroundGrid(rc, nx, ny);
   const long before = VmHwmKb();
   const auto start = std::chrono::steady_clock::now();

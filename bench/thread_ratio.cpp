@@ -16,7 +16,7 @@
 int main(int argc, char** argv) {
   heron::RetainFreedMemory();
   const int pairs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 25;
-  heron::RotorCase rc = heron::bench::H34();
+  heron::Case rc = heron::bench::H34();
   heron::bench::SetGroundGrid(rc, 100, 100);
   for (heron::Mode mode : {heron::Mode::kExact, heron::Mode::kHeron1}) {
     std::vector<double> ratio, one, two;

@@ -1,6 +1,6 @@
 #include <cmath>
 
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 #include "heron/units.hpp"
 
 namespace heron {

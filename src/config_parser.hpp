@@ -12,7 +12,7 @@
 #include <toml++/toml.h>
 
 #include "heron/legacy_units.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 #include "toml_keys.hpp"
 
 namespace heron {
@@ -20,21 +20,21 @@ namespace heron {
 class ConfigParser : private TomlKeyReader {
  public:
   explicit ConfigParser(const std::string& file_name) : TomlKeyReader(file_name) {}
-  RotorCase Parse(const std::string& text);
+  Case Parse(const std::string& text);
 
  private:
   Rotor ReadRotor(const toml::table& table, int index);
-  void ReadObserverSet(const toml::table& table, int index, RotorCase& rotor_case);
-  void ReadGrid(const toml::table& table, const std::string& path, const RotorCase& rotor_case,
+  void ReadObserverSet(const toml::table& table, int index, Case& rotor_case);
+  void ReadGrid(const toml::table& table, const std::string& path, const Case& rotor_case,
                 ObserverSet& set);
-  void ReadSphere(const toml::table& table, const std::string& path, const RotorCase& rotor_case,
+  void ReadSphere(const toml::table& table, const std::string& path, const Case& rotor_case,
                   bool hemisphere, ObserverSet& set);
   void ReadPointsFile(const toml::table& table, const std::string& path, ObserverSet& set);
   // An axis [min, max] with spacing or count, in m.
   std::optional<std::vector<double>> ReadAxis(const toml::table& table, const std::string& path,
                                               std::string_view key, int axis, double offset,
                                               const std::string& unit);
-  void ReadGeoreference(const toml::table& table, RotorCase& rotor_case);
+  void ReadGeoreference(const toml::table& table, Case& rotor_case);
 
   InputUnits units_;
 };

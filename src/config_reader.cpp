@@ -215,14 +215,14 @@ Rotor ConfigParser::ReadRotor(const toml::table& t, int index) {
   return rotor;
 }
 
-RotorCase ConfigParser::Parse(const std::string& text) {
+Case ConfigParser::Parse(const std::string& text) {
   toml::table root;
   try {
     root = toml::parse(text, file_);
   } catch (const toml::parse_error& e) {
     throw InputError(Where(e.source()) + ": invalid TOML: " + std::string(e.description()));
   }
-  RotorCase rotor_case;
+  Case rotor_case;
   rotor_case.source_name = file_;
   rotor_case.source_text = text;
   rotor_case.source_format = "toml";
@@ -311,7 +311,7 @@ RotorCase ConfigParser::Parse(const std::string& text) {
   return rotor_case;
 }
 
-void ConfigParser::ReadGeoreference(const toml::table& table, RotorCase& rotor_case) {
+void ConfigParser::ReadGeoreference(const toml::table& table, Case& rotor_case) {
   CheckKeys(table, "georeference", {"epsg", "origin", "x_axis_bearing", "x_axis_bearing_rad"});
   const auto epsg = ReadInteger(table, "georeference", "epsg", true, 1);
   const toml::node* origin = table.get("origin");
@@ -350,13 +350,13 @@ bool EndsWith(const std::string& s, std::string_view suffix) {
 
 }  // namespace
 
-RotorCase ParseConfig(const std::string& text, const std::string& file_name) {
+Case ParseConfig(const std::string& text, const std::string& file_name) {
   return ConfigParser(file_name).Parse(text);
 }
 
-RotorCase ReadConfig(const std::string& path) { return ParseConfig(ReadInputFile(path), path); }
+Case ReadConfig(const std::string& path) { return ParseConfig(ReadInputFile(path), path); }
 
-RotorCase ReadCase(const std::string& path) {
+Case ReadCase(const std::string& path) {
   return EndsWith(path, ".toml") ? ReadConfig(path) : ReadDeck(path);
 }
 

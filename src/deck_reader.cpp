@@ -467,11 +467,11 @@ DeckCards ParseDeck(const std::string& text, const std::string& file_name) {
   return cards;
 }
 
-RotorCase ToRotorCase(const DeckCards& cards) {
+Case ToRotorCase(const DeckCards& cards) {
   // The deck is in the report's units (Table II); every conversion to SI
   // happens in this function, by the shared factors of legacy_units.hpp.
   const InputUnits deck = InputUnits::Imperial();
-  RotorCase rotor_case;
+  Case rotor_case;
   rotor_case.source_name = cards.file_name;
   rotor_case.source_text = cards.text;
   rotor_case.source_format = "heron1-deck";
@@ -548,7 +548,7 @@ std::string ReadInputFile(const std::string& path) {
   return text.str();
 }
 
-RotorCase ReadDeck(const std::string& path) {
+Case ReadDeck(const std::string& path) {
   return ToRotorCase(ParseDeck(ReadInputFile(path), path));
 }
 

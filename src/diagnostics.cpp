@@ -20,7 +20,7 @@ std::string FormatDouble(double v) {
 
 }  // namespace
 
-void CheckDiagnostics(const RotorCase& rc, const std::vector<ObserverOutcome>& outcomes,
+void CheckDiagnostics(const Case& rc, const std::vector<ObserverOutcome>& outcomes,
                       std::size_t J, const ObserverNamer& name_of) {
   const int H = static_cast<int>(rc.rotors.size());
   for (std::size_t j = 0; j < J; ++j) {

@@ -11,7 +11,7 @@ namespace heron {
 // Throws the first kernel diagnostic (lowest observer, then rotor) of a
 // block of J observers as an InputError, naming the observer with `name_of`;
 // outcomes are [j * rotors + h].
-void CheckDiagnostics(const RotorCase& rc, const std::vector<ObserverOutcome>& outcomes, std::size_t J,
+void CheckDiagnostics(const Case& rc, const std::vector<ObserverOutcome>& outcomes, std::size_t J,
                       const ObserverNamer& name_of);
 
 }  // namespace heron

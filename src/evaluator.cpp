@@ -66,7 +66,7 @@ EvaluatorScratch::EvaluatorScratch(int max_harmonics, int max_history) {
   scratch.resize(SourceTimeScratchSize(max_harmonics));
 }
 
-ObserverOutcome EvaluateRotorAtObserver(const RotorCase& rc, const PhaseOne& phase_one, int h, const Vec3& x0,
+ObserverOutcome EvaluateRotorAtObserver(const Case& rc, const PhaseOne& phase_one, int h, const Vec3& x0,
                                         std::size_t j, EvaluatorScratch& w, RotorSpectra& spec) {
   const RunOptions& options = phase_one.options;
   const Geometry geometry = phase_one.geometry;

@@ -10,7 +10,7 @@
 
 #include "heron/acoustics.hpp"
 #include "heron/results.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 #include "phase_one_tables.hpp"
 
 namespace heron {
@@ -31,7 +31,7 @@ struct EvaluatorScratch {
 
 // Rotor h of the case at x0 (m, fixed axes): its harmonics, frequencies,
 // retarded hub and hub Mach number go to observer slot j of `spectra`.
-ObserverOutcome EvaluateRotorAtObserver(const RotorCase& rc, const PhaseOne& phase_one, int h, const Vec3& x0,
+ObserverOutcome EvaluateRotorAtObserver(const Case& rc, const PhaseOne& phase_one, int h, const Vec3& x0,
                                         std::size_t j, EvaluatorScratch& w, RotorSpectra& spectra);
 
 // The block's convergence summary from its observers' outcomes.

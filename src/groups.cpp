@@ -21,7 +21,7 @@ RotorSpectra MakeSpectra(const Rotor& rotor, int h, int K, std::size_t J) {
   return s;
 }
 
-std::vector<RotorSpectra> CombineGroups(const RotorCase& rc, const std::vector<RotorSpectra>& rotors,
+std::vector<RotorSpectra> CombineGroups(const Case& rc, const std::vector<RotorSpectra>& rotors,
                                         std::size_t J) {
   std::vector<RotorSpectra> groups;
   const int H = static_cast<int>(rotors.size());

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "heron/results.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 
@@ -15,7 +15,7 @@ RotorSpectra MakeSpectra(const Rotor& rotor, int h, int K, std::size_t J);
 // Rotors with one blade-passage frequency (relative 1e-9) add coherently: their
 // observer-time windows coincide, so C and S add. One entry per group of two
 // or more rotors.
-std::vector<RotorSpectra> CombineGroups(const RotorCase& rc, const std::vector<RotorSpectra>& rotors,
+std::vector<RotorSpectra> CombineGroups(const Case& rc, const std::vector<RotorSpectra>& rotors,
                                         std::size_t J);
 
 }  // namespace heron

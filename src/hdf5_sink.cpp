@@ -51,7 +51,7 @@ std::string SourceTag(const RotorSpectra& s) {
 
 struct Hdf5Sink::State {
   std::string target;
-  const RotorCase* rotor_case = nullptr;
+  const Case* rotor_case = nullptr;
   AtomicOutputFile output;
   Handle file;
 
@@ -268,7 +268,7 @@ struct Hdf5Sink::State {
   }
 };
 
-Hdf5Sink::Hdf5Sink(const std::string& path, const RotorCase& rotor_case, const RunOptions& options,
+Hdf5Sink::Hdf5Sink(const std::string& path, const Case& rotor_case, const RunOptions& options,
                    const std::string& history, const Hdf5Options& hdf5) {
   const int compression = hdf5.compression;
   const Mode mode = options.mode;
@@ -339,7 +339,7 @@ void Hdf5Sink::BeginSet(const ObserverSet& set, bool /*plain*/) {
   s.group = Handle(s.Check(H5Gcreate2(s.file, set.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), set.name),
                    H5Gclose);
   s.StringAttribute(s.group, "kind", ToString(set.kind));
-  const RotorCase& rc = *s.rotor_case;
+  const Case& rc = *s.rotor_case;
   // For plots: the hub's ground point and the flight direction (rotor 1).
   const Rotor& rotor = rc.rotors[0];
   s.DoubleAttribute(s.group, "hub_ground_m", {rotor.hub_position[0], rotor.hub_position[1]});

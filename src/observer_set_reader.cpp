@@ -19,7 +19,7 @@
 #include "config_parser.hpp"
 #include "heron/deck_reader.hpp"
 #include "heron/error.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 #include "heron/units.hpp"
 
 namespace heron {
@@ -99,7 +99,7 @@ std::optional<std::vector<double>> ConfigParser::ReadAxis(const toml::table& tab
 }
 
 void ConfigParser::ReadGrid(const toml::table& table, const std::string& path,
-                            const RotorCase& rotor_case, ObserverSet& set) {
+                            const Case& rotor_case, ObserverSet& set) {
   CheckKeys(table, path, {"name", "type", "x", "y", "spacing", "count", "height",
                           "centre_on_hub", "max_points"});
   const std::string unit = units_.metre_per_length == 1.0 ? "m" : "ft";
@@ -134,7 +134,7 @@ void ConfigParser::ReadGrid(const toml::table& table, const std::string& path,
 }
 
 void ConfigParser::ReadSphere(const toml::table& table, const std::string& path,
-                              const RotorCase& rotor_case, bool hemisphere, ObserverSet& set) {
+                              const Case& rotor_case, bool hemisphere, ObserverSet& set) {
   CheckKeys(table, path, {"name", "type", "radius", "azimuths", "elevations", "centre"});
   const std::string unit = units_.metre_per_length == 1.0 ? "m" : "ft";
   const auto radius = ReadNumber(table, path, "radius", true, unit);
@@ -260,7 +260,7 @@ void ConfigParser::ReadPointsFile(const toml::table& table, const std::string& p
   if (set.points.empty()) errors_.Add(file, key_path, "at least one point", "none");
 }
 
-void ConfigParser::ReadObserverSet(const toml::table& table, int index, RotorCase& rotor_case) {
+void ConfigParser::ReadObserverSet(const toml::table& table, int index, Case& rotor_case) {
   const std::string path = "observer_set[" + std::to_string(index) + "]";
   ObserverSet set;
   set.origin = Where(table) + ": " + path;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 
@@ -54,7 +54,7 @@ std::size_t BlockStep(const ObserverSet& set) {
   return std::max<std::size_t>(1, kBlockObservers / row) * row;
 }
 
-ObserverSet PointsSet(const RotorCase& rotor_case) {
+ObserverSet PointsSet(const Case& rotor_case) {
   ObserverSet set;
   set.name = "points";
   set.kind = ObserverSetKind::kList;
@@ -63,14 +63,14 @@ ObserverSet PointsSet(const RotorCase& rotor_case) {
   return set;
 }
 
-std::vector<ObserverSet> RunSets(const RotorCase& rotor_case) {
+std::vector<ObserverSet> RunSets(const Case& rotor_case) {
   std::vector<ObserverSet> sets;
   if (!rotor_case.observers.empty()) sets.push_back(PointsSet(rotor_case));
   for (const ObserverSet& set : rotor_case.observer_sets) sets.push_back(set);
   return sets;
 }
 
-std::pair<std::string, std::string> NameObserver(const RotorCase& rc, const ObserverSet& set,
+std::pair<std::string, std::string> NameObserver(const Case& rc, const ObserverSet& set,
                                                  bool plain, std::size_t i) {
   if (plain) {
     const std::string& origin = rc.observers[i].origin;

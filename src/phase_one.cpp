@@ -23,7 +23,7 @@ int NextPowerOfTwo(int n) {
 
 }  // namespace
 
-std::shared_ptr<const PhaseOne> ComputePhaseOne(const RotorCase& rc, const RunOptions& options) {
+std::shared_ptr<const PhaseOne> ComputePhaseOne(const Case& rc, const RunOptions& options) {
   options.Validate();
   if (options.mode == Mode::kHeron1) ValidateForHeron1(rc);
   auto phase_one = std::make_shared<PhaseOne>();

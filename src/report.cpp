@@ -62,7 +62,7 @@ void PrintGeometry(std::ostream& out, int index, const Rotor& rotor) {
         rotor.heron1.K2, static_cast<int>(rotor.form));
 }
 
-void PrintSpectra(std::ostream& out, const RotorCase& rotor_case, const RotorSpectra& s,
+void PrintSpectra(std::ostream& out, const Case& rotor_case, const RotorSpectra& s,
                   const SourceLevels& levels) {
   std::ostringstream members;
   for (std::size_t i = 0; i < s.members.size(); ++i) {
@@ -87,7 +87,7 @@ void PrintSpectra(std::ostream& out, const RotorCase& rotor_case, const RotorSpe
   }
 }
 
-void PrintReport(const RotorCase& rotor_case, const Footprint& footprint, const BlockLevels& levels,
+void PrintReport(const Case& rotor_case, const Footprint& footprint, const BlockLevels& levels,
                  std::ostream& out) {
   // Checked before the first line, so a bad result never gives half a report.
   const std::size_t J = rotor_case.observers.size();
@@ -130,11 +130,11 @@ void PrintReport(const RotorCase& rotor_case, const Footprint& footprint, const 
 
 }  // namespace
 
-void WriteReport(const RotorCase& rotor_case, const Footprint& footprint, std::ostream& out) {
+void WriteReport(const Case& rotor_case, const Footprint& footprint, std::ostream& out) {
   PrintReport(rotor_case, footprint, ComputeLevels(footprint), out);
 }
 
-ReportSink::ReportSink(const RotorCase& rotor_case, std::ostream& out) : rotor_case_(rotor_case), out_(out) {}
+ReportSink::ReportSink(const Case& rotor_case, std::ostream& out) : rotor_case_(rotor_case), out_(out) {}
 
 bool ReportSink::Wants(const ObserverSet& /*set*/, bool plain) const { return plain; }
 

@@ -28,7 +28,7 @@ std::string Summary::BriefReport() const {
   return line;
 }
 
-void RunCase(const RotorCase& rc, const RunOptions& options, std::span<Sink* const> sinks, Summary* summary,
+void RunCase(const Case& rc, const RunOptions& options, std::span<Sink* const> sinks, Summary* summary,
              const RunControl& control) {
   const auto start = std::chrono::steady_clock::now();
   options.Validate();

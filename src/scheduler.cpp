@@ -40,7 +40,7 @@ ThreadScope::ThreadScope(int threads) {
   threads_ = threads > 0 ? threads : tbb::info::default_concurrency();
 }
 
-Footprint EvaluateObservers(const RotorCase& rc, const PhaseOne& phase_one,
+Footprint EvaluateObservers(const Case& rc, const PhaseOne& phase_one,
                             std::span<const Vec3> positions, const ObserverNamer& name_of) {
   const RunOptions& options = phase_one.options;
   const auto start = std::chrono::steady_clock::now();
@@ -98,7 +98,7 @@ Footprint EvaluateObservers(const RotorCase& rc, const PhaseOne& phase_one,
   return fp;
 }
 
-Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
+Footprint EvaluateFootprint(const Case& rc, const RunOptions& options) {
   const ThreadScope threads(options.threads);
   const auto phase_one = ComputePhaseOne(rc, options);
   const ObserverSet points = PointsSet(rc);
@@ -108,7 +108,7 @@ Footprint EvaluateFootprint(const RotorCase& rc, const RunOptions& options) {
                            [&](std::size_t j) { return NameObserver(rc, points, true, j); });
 }
 
-EvaluatedBlock LocalScheduler::Evaluate(const RotorCase& rc, const PhaseOne& phase_one, const ObserverSet& set,
+EvaluatedBlock LocalScheduler::Evaluate(const Case& rc, const PhaseOne& phase_one, const ObserverSet& set,
                                         bool plain, std::size_t first, std::size_t count) {
   EvaluatedBlock block;
   block.first = first;

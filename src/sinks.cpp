@@ -7,7 +7,7 @@
 namespace heron {
 namespace {
 
-void WriteWhole(Sink& sink, const RotorCase& rotor_case, const Footprint& footprint) {
+void WriteWhole(Sink& sink, const Case& rotor_case, const Footprint& footprint) {
   const ObserverSet points = PointsSet(rotor_case);
   const BlockLevels levels = ComputeLevels(footprint);
   sink.BeginSet(points, true);
@@ -17,12 +17,12 @@ void WriteWhole(Sink& sink, const RotorCase& rotor_case, const Footprint& footpr
 
 }  // namespace
 
-void WriteCsv(const RotorCase& rotor_case, const Footprint& footprint, const std::string& path) {
+void WriteCsv(const Case& rotor_case, const Footprint& footprint, const std::string& path) {
   CsvSink sink(path);
   WriteWhole(sink, rotor_case, footprint);
 }
 
-void WriteHdf5(const RotorCase& rotor_case, const Footprint& footprint, const std::string& path) {
+void WriteHdf5(const Case& rotor_case, const Footprint& footprint, const std::string& path) {
   RunOptions options;
   options.mode = footprint.mode;
   options.as_printed = footprint.as_printed;

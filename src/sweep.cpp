@@ -27,7 +27,7 @@
 #include "heron/config_reader.hpp"
 #include "heron/error.hpp"
 #include "heron/output_file.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 #include "heron/run.hpp"
 #include "heron/sinks.hpp"
 
@@ -292,7 +292,7 @@ int RunSweep(const SweepRequest& request) {
     failure = CaptureFailure([&] {
       if (i >= cases.size()) return;
       const auto t0 = std::chrono::steady_clock::now();
-      const RotorCase rc = ReadCase(cases[i].path);
+      const Case rc = ReadCase(cases[i].path);
       Hdf5Sink writer(files[i], rc, args.options, history, Hdf5Options{args.compression, nullptr});
       Sink* sinks[] = {&writer};
       Summary summary;

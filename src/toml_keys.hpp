@@ -16,7 +16,7 @@
 #include <toml++/toml.h>
 
 #include "heron/error.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 

@@ -16,7 +16,7 @@
 
 #include "heron/coefficients.hpp"
 #include "heron/kinematics.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 #include "heron/source_table.hpp"
 #include "heron/units.hpp"
 

@@ -5,16 +5,16 @@
 
 #include <string>
 
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 
 // Parses TOML text; `file_name` is used in messages. Throws InputError naming
 // the key path (and line:column where toml++ gives one).
-RotorCase ParseConfig(const std::string& text, const std::string& file_name);
-RotorCase ReadConfig(const std::string& path);
+Case ParseConfig(const std::string& text, const std::string& file_name);
+Case ReadConfig(const std::string& path);
 
 // Reads a TOML case (*.toml) or a HERON 1 card deck (anything else).
-RotorCase ReadCase(const std::string& path);
+Case ReadCase(const std::string& path);
 
 }  // namespace heron

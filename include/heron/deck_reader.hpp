@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 
@@ -53,10 +53,10 @@ struct DeckCards {
 DeckCards ParseDeck(const std::string& text, const std::string& file_name);
 
 // Converts to SI (the only conversion of deck values) and validates.
-RotorCase ToRotorCase(const DeckCards& cards);
+Case ToRotorCase(const DeckCards& cards);
 
 // ParseDeck + ToRotorCase on a file.
-RotorCase ReadDeck(const std::string& path);
+Case ReadDeck(const std::string& path);
 
 // The whole text of an input file (decks and TOML cases). Throws InputError
 // "PATH: cannot open: <reason>".

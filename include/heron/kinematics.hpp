@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 

@@ -1,7 +1,7 @@
 // The conversions of input values to SI, shared by the card deck
 // (ToRotorCase) and the TOML reader, so that a TOML case in imperial units
 // and the deck it mirrors go through the same arithmetic and give bit-equal
-// RotorCase numbers. Each function multiplies by one factor of units.hpp;
+// Case numbers. Each function multiplies by one factor of units.hpp;
 // for SI input the factor is 1, which leaves the value unchanged exactly.
 #pragma once
 
@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 #include "heron/units.hpp"
 
 namespace heron {

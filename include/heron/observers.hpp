@@ -62,19 +62,19 @@ SetShape Shape(const ObserverSet& set);
 constexpr std::size_t kBlockObservers = 1 << 15;
 std::size_t BlockStep(const ObserverSet& set);
 
-struct RotorCase;
+struct Case;
 
 // The case's plain observer list as an observer set named "points".
-ObserverSet PointsSet(const RotorCase& rotor_case);
+ObserverSet PointsSet(const Case& rotor_case);
 
 // The sets a run evaluates, in order: the plain list ("points", if the case
 // has one), then the case's observer sets.
-std::vector<ObserverSet> RunSets(const RotorCase& rotor_case);
+std::vector<ObserverSet> RunSets(const Case& rotor_case);
 
 // Observer i of a set as error messages name it: {who, where}. `plain`: the
 // set is the case's own observer list (named "observer N", at its card or
 // key), else "observer set NAME point N at (x, y, z) m".
-std::pair<std::string, std::string> NameObserver(const RotorCase& rc, const ObserverSet& set,
+std::pair<std::string, std::string> NameObserver(const Case& rc, const ObserverSet& set,
                                                  bool plain, std::size_t i);
 
 }  // namespace heron

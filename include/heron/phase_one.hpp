@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "heron/options.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 
@@ -14,6 +14,6 @@ struct PhaseOne;  // src/phase_one_tables.hpp
 
 // Validates the options and, for heron1 mode, the case's 1969
 // discretisation (ValidateForHeron1).
-std::shared_ptr<const PhaseOne> ComputePhaseOne(const RotorCase& rotor_case, const RunOptions& options);
+std::shared_ptr<const PhaseOne> ComputePhaseOne(const Case& rotor_case, const RunOptions& options);
 
 }  // namespace heron

@@ -23,7 +23,7 @@
 #include "heron/options.hpp"
 #include "heron/phase_one.hpp"
 #include "heron/results.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 #include "heron/scheduler.hpp"
 #include "heron/sinks.hpp"
 
@@ -54,7 +54,7 @@ struct RunControl {
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
-void RunCase(const RotorCase& rotor_case, const RunOptions& options, std::span<Sink* const> sinks,
+void RunCase(const Case& rotor_case, const RunOptions& options, std::span<Sink* const> sinks,
              Summary* summary, const RunControl& control = {});
 
 }  // namespace heron

@@ -13,7 +13,7 @@
 
 #include "heron/phase_one.hpp"
 #include "heron/results.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 
@@ -38,11 +38,11 @@ using ObserverNamer = std::function<std::pair<std::string, std::string>(std::siz
 // count. Throws InputError when an observer is outside the model (too near a
 // source, source Mach number toward it >= 0.95, emission time not found),
 // naming it with `name_of`.
-Footprint EvaluateObservers(const RotorCase& rotor_case, const PhaseOne& phase_one,
+Footprint EvaluateObservers(const Case& rotor_case, const PhaseOne& phase_one,
                             std::span<const Vec3> positions, const ObserverNamer& name_of);
 
 // Phase I and Phase II at the case's plain observer list, in one block.
-Footprint EvaluateFootprint(const RotorCase& rotor_case, const RunOptions& options);
+Footprint EvaluateFootprint(const Case& rotor_case, const RunOptions& options);
 
 // A block of results as the scheduler hands it on: observers [first, first +
 // positions.size()) of the set, the part this process writes.
@@ -58,9 +58,9 @@ class BlockScheduler {
  public:
   virtual ~BlockScheduler() = default;
   // Before the first block of a set (`plain`: the case's own observer list).
-  virtual void BeginSet(const RotorCase&, const PhaseOne&, const ObserverSet&, bool /*plain*/) {}
+  virtual void BeginSet(const Case&, const PhaseOne&, const ObserverSet&, bool /*plain*/) {}
   // Observers [first, first + count) of the set.
-  virtual EvaluatedBlock Evaluate(const RotorCase& rotor_case, const PhaseOne& phase_one, const ObserverSet& set,
+  virtual EvaluatedBlock Evaluate(const Case& rotor_case, const PhaseOne& phase_one, const ObserverSet& set,
                                   bool plain, std::size_t first, std::size_t count) = 0;
   // After the last block: the run's convergence over every process.
   virtual void Finish(ConvergenceSummary& /*convergence*/, Mode /*mode*/) {}
@@ -68,7 +68,7 @@ class BlockScheduler {
 
 class LocalScheduler final : public BlockScheduler {
  public:
-  EvaluatedBlock Evaluate(const RotorCase& rotor_case, const PhaseOne& phase_one, const ObserverSet& set,
+  EvaluatedBlock Evaluate(const Case& rotor_case, const PhaseOne& phase_one, const ObserverSet& set,
                           bool plain, std::size_t first, std::size_t count) override;
 };
 

@@ -16,7 +16,7 @@
 #include "heron/observers.hpp"
 #include "heron/options.hpp"
 #include "heron/results.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 
@@ -62,7 +62,7 @@ struct Hdf5Options {
 // stays bounded for any grid.
 class Hdf5Sink final : public Sink {
  public:
-  Hdf5Sink(const std::string& path, const RotorCase& rotor_case, const RunOptions& options,
+  Hdf5Sink(const std::string& path, const Case& rotor_case, const RunOptions& options,
            const std::string& history, const Hdf5Options& hdf5 = {});
   ~Hdf5Sink() override;
   Hdf5Sink(const Hdf5Sink&) = delete;
@@ -100,13 +100,13 @@ class CsvSink final : public Sink {
 // one-line note instead).
 class ReportSink final : public Sink {
  public:
-  ReportSink(const RotorCase& rotor_case, std::ostream& out);
+  ReportSink(const Case& rotor_case, std::ostream& out);
   bool Wants(const ObserverSet& set, bool plain) const override;
   void WriteBlock(const BlockView& block) override;
   void Finish(const ConvergenceSummary& convergence) override;
 
  private:
-  const RotorCase& rotor_case_;
+  const Case& rotor_case_;
   std::ostream& out_;
   Footprint points_;
   BlockLevels levels_;
@@ -114,9 +114,9 @@ class ReportSink final : public Sink {
 
 // One whole Footprint of the case's plain observer list into a file or a
 // stream (for tests and tools that evaluate with EvaluateFootprint).
-void WriteCsv(const RotorCase& rotor_case, const Footprint& footprint, const std::string& path);
-void WriteHdf5(const RotorCase& rotor_case, const Footprint& footprint, const std::string& path);
-void WriteReport(const RotorCase& rotor_case, const Footprint& footprint, std::ostream& out);
+void WriteCsv(const Case& rotor_case, const Footprint& footprint, const std::string& path);
+void WriteHdf5(const Case& rotor_case, const Footprint& footprint, const std::string& path);
+void WriteReport(const Case& rotor_case, const Footprint& footprint, std::ostream& out);
 
 const char* ProgramVersion();
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "heron/kinematics.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 

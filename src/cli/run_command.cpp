@@ -133,7 +133,7 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
     throw InputError(e.what());
   }
 
-  const RotorCase rotor_case = ReadCase(args.case_path);
+  const Case rotor_case = ReadCase(args.case_path);
   std::vector<std::unique_ptr<Sink>> owned;
   if (!args.hdf5_path.empty()) {
     owned.push_back(std::make_unique<Hdf5Sink>(args.hdf5_path, rotor_case, args.options, history,

@@ -73,7 +73,7 @@ class DistributedScheduler final : public BlockScheduler {
     }
   }
 
-  void BeginSet(const RotorCase& rc, const PhaseOne& phase_one, const ObserverSet& set, bool plain) override {
+  void BeginSet(const Case& rc, const PhaseOne& phase_one, const ObserverSet& set, bool plain) override {
     // The set's sources with no observers: what a rank with no rows writes,
     // and the shape of an exchanged block.
     Agreed(comm_, [&] {
@@ -82,7 +82,7 @@ class DistributedScheduler final : public BlockScheduler {
     row_ = Shape(set).columns;
   }
 
-  EvaluatedBlock Evaluate(const RotorCase& rc, const PhaseOne& phase_one, const ObserverSet& set, bool plain,
+  EvaluatedBlock Evaluate(const Case& rc, const PhaseOne& phase_one, const ObserverSet& set, bool plain,
                           std::size_t epoch_first, std::size_t epoch_count) override {
     epoch_first_ = epoch_first;
     epoch_count_ = epoch_count;
@@ -280,13 +280,13 @@ RunResult RunDistributed(const RunRequest& req) {
 
   // Every rank reads and validates the case and runs Phase I (deterministic:
   // no communication needed); all fail alike on a bad case.
-  std::unique_ptr<RotorCase> rotor_case;
+  std::unique_ptr<Case> rotor_case;
   result.failure = Agree(comm, CaptureFailure([&] {
     req.options.Validate();
-    rotor_case = std::make_unique<RotorCase>(ReadCase(req.case_path));
+    rotor_case = std::make_unique<Case>(ReadCase(req.case_path));
   }));
   if (result.failure.code != 0) return result;
-  const RotorCase& rc = *rotor_case;
+  const Case& rc = *rotor_case;
 
   Timings timings;
   const ParallelFile parallel{comm};

@@ -512,10 +512,10 @@ TEST_F(Robustness, NonFiniteInputsAreRejectedNamingTheValue) {
   // (the deck's F10.0 has no spelling for NaN; 1.0E400 overflows: see
   // tests/data/bad/). Each must exit 2, name the key and write nothing.
   const std::string h34 = ReadFile(kSource / "configs" / "h34-level-flight.toml");
-  struct Case {
+  struct Expected {
     std::string from, to, key;
   };
-  const std::vector<Case> cases = {
+  const std::vector<Expected> cases = {
       {"rpm = 217.0", "rpm = nan", "rotor[0].rpm"},
       {"radius = 28.0", "radius = inf", "rotor[0].radius"},
       {"speed_of_sound = 1117.0", "speed_of_sound = -inf", "atmosphere.speed_of_sound"},
@@ -526,7 +526,7 @@ TEST_F(Robustness, NonFiniteInputsAreRejectedNamingTheValue) {
       {"cos = [-7.0]", "cos = [inf]", "rotor[0].lag.cos[0]"},
       {"rpm = 217.0", "rpm = 1e400", "'1e400'"},  // toml++ refuses it: a parse error
   };
-  for (const Case& c : cases) {
+  for (const Expected& c : cases) {
     const auto at = h34.find(c.from);
     ASSERT_NE(at, std::string::npos) << c.from;
     std::string text = h34;

@@ -10,12 +10,12 @@
 
 #include "heron/config_reader.hpp"
 #include "heron/error.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const heron::RotorCase rotor_case = heron::ParseConfig(text, "fuzz.toml");
+    const heron::Case rotor_case = heron::ParseConfig(text, "fuzz.toml");
     heron::Validate(rotor_case);  // ParseConfig validated: must pass again
     heron::ValidateForHeron1(rotor_case);
   } catch (const heron::InputError& e) {

@@ -10,13 +10,13 @@
 
 #include "heron/deck_reader.hpp"
 #include "heron/error.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const heron::DeckCards cards = heron::ParseDeck(text, "fuzz.deck");
-    const heron::RotorCase rotor_case = heron::ToRotorCase(cards);
+    const heron::Case rotor_case = heron::ToRotorCase(cards);
     heron::Validate(rotor_case);  // ToRotorCase validated: must pass again
     heron::ValidateForHeron1(rotor_case);
   } catch (const heron::InputError& e) {

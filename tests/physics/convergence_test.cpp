@@ -30,7 +30,7 @@ namespace heron::physics_test {
 namespace {
 
 TEST(Convergence, ExactModeLevelsDoNotMoveWhenSamplesDouble) {
-  const RotorCase rc = ReadDeck(DataPath("h151.deck"));
+  const Case rc = ReadDeck(DataPath("h151.deck"));
   constexpr int N = 256, K = 10;
   RunOptions coarse, fine;
   coarse.harmonics = fine.harmonics = K;
@@ -55,7 +55,7 @@ TEST(Convergence, ExactModeLevelsDoNotMoveWhenSamplesDouble) {
 }
 
 TEST(Convergence, Heron1ModeDiffersFromExactByTheSampleAliasing) {
-  const RotorCase rc = ReadDeck(DataPath("h151.deck"));
+  const Case rc = ReadDeck(DataPath("h151.deck"));
   constexpr int kAliasHarmonics = 20;  // exact harmonics that can alias onto k = 1..4
   RunOptions exact;
   exact.harmonics = kAliasHarmonics;

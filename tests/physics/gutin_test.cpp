@@ -57,7 +57,7 @@ double WorstResidual(const HoverRotor& h, double distance_in_R, bool assert_tole
   std::vector<Vec3> observers;
   for (double az : kAzimuthsDeg)
     for (double th : kAnglesDeg) observers.push_back(Spherical(s, th * kRadPerDeg, az * kRadPerDeg));
-  const RotorCase rc = MakeCase({h.Build()}, observers, h.c0);
+  const Case rc = MakeCase({h.Build()}, observers, h.c0);
   RunOptions options;
   options.harmonics = kHarmonics;
   const Footprint fp = EvaluateFootprint(rc, options);

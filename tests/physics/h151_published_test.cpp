@@ -202,7 +202,7 @@ struct Fixture : ::testing::Test {
   }
 
   Json published;
-  RotorCase rc;
+  Case rc;
   Footprint as_printed, heron1, exact;
 };
 
@@ -313,7 +313,7 @@ TEST_F(Fixture, PrintedLevelsFollowFromPrintedAmplitudes) {
 
 // The physical Doppler shift, from an independent retarded-hub solution:
 // |X0 - (X_H - V tau0)| = c tau0.
-double PhysicalFrequency(const RotorCase& rc, std::size_t j, int k) {
+double PhysicalFrequency(const Case& rc, std::size_t j, int k) {
   const Rotor& rotor = rc.rotors[0];
   const Vec3& X0 = rc.observers[j].position;
   const Vec3& XH = rotor.hub_position;

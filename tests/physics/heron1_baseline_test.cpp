@@ -25,7 +25,7 @@
 namespace heron::physics_test {
 namespace {
 
-void ExpectSame(const RotorCase& rc, const std::string& name) {
+void ExpectSame(const Case& rc, const std::string& name) {
   RunOptions options;
   options.mode = Mode::kHeron1;
   const Footprint fp = EvaluateFootprint(rc, options);
@@ -60,7 +60,7 @@ TEST(Heron1Baseline, SameHarmonicsAsHeron1ModeOnTheSampleDeck) {
 }
 
 TEST(Heron1Baseline, SameHarmonicsAsHeron1ModeOnAGroundLine) {
-  RotorCase rc = ReadDeck(DataPath("h151.deck"));
+  Case rc = ReadDeck(DataPath("h151.deck"));
   rc.observers.clear();
   for (int j = 0; j < 25; ++j) {
     Observer o;
@@ -72,7 +72,7 @@ TEST(Heron1Baseline, SameHarmonicsAsHeron1ModeOnAGroundLine) {
 }
 
 TEST(Heron1Baseline, SameHarmonicsAsHeron1ModeWithPitchAndRollRates) {
-  RotorCase rc = MakeCase({ForwardFlightRotor(false, true)}, {{-150.0, 120.0, -20.0}, {200.0, 80.0, 10.0}});
+  Case rc = MakeCase({ForwardFlightRotor(false, true)}, {{-150.0, 120.0, -20.0}, {200.0, 80.0, 10.0}});
   ExpectSame(rc, "forward flight with rates");
 }
 

@@ -60,7 +60,7 @@ Comparison Compare(const std::vector<double>& C1, const std::vector<double>& S1,
 }
 
 // Runs both algorithms on every observer of `rc` (one rotor) and checks them.
-void ExpectAlgorithmsAgree(const RotorCase& rc, const std::string& name) {
+void ExpectAlgorithmsAgree(const Case& rc, const std::string& name) {
   RunOptions options;  // exact mode, automatic (converged) sample count
   options.harmonics = kHarmonics;
   const Footprint fp = EvaluateFootprint(rc, options);
@@ -118,7 +118,7 @@ void ExpectAlgorithmsAgree(const RotorCase& rc, const std::string& name) {
 }
 
 TEST(RetardedVsSourceTime, AgreeOnH151Deck) {
-  const RotorCase rc = ReadDeck(DataPath("h151.deck"));
+  const Case rc = ReadDeck(DataPath("h151.deck"));
   ASSERT_EQ(rc.rotors.size(), 1u);
   ExpectAlgorithmsAgree(rc, "h151");
 }

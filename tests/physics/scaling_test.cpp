@@ -28,11 +28,11 @@ namespace {
 
 const double kSixDb = 20.0 * std::log10(2.0);  // 6.0206 dB
 
-RotorCase H151() { return ReadDeck(DataPath("h151.deck")); }
+Case H151() { return ReadDeck(DataPath("h151.deck")); }
 
 TEST(Scaling, DoubledLoadsRaiseEveryHarmonicBySixDecibels) {
-  const RotorCase base = H151();
-  RotorCase doubled = base;
+  const Case base = H151();
+  Case doubled = base;
   for (BladeStation& s : doubled.rotors[0].stations) {
     s.F_N = s.F_N.Scaled(2.0);
     s.F_T = s.F_T.Scaled(2.0);
@@ -53,7 +53,7 @@ TEST(Scaling, DoubledLoadsRaiseEveryHarmonicBySixDecibels) {
 }
 
 TEST(Scaling, IdenticalCoLocatedRotorsAddCoherently) {
-  RotorCase rc = H151();
+  Case rc = H151();
   rc.rotors.push_back(rc.rotors[0]);
   RunOptions options;
   options.harmonics = 10;
@@ -76,7 +76,7 @@ TEST(Scaling, IdenticalCoLocatedRotorsAddCoherently) {
 }
 
 TEST(Scaling, RotorsWithDifferentBladePassageFrequencyFormNoGroup) {
-  RotorCase rc = H151();
+  Case rc = H151();
   Rotor tail = rc.rotors[0];
   tail.omega *= 1.37;
   rc.rotors.push_back(tail);

@@ -29,8 +29,8 @@ class SimdLevelScope {
 
 // The h151 rotor (forward flight) heard at its two deck observers and along
 // a ground line under the flight path, near and far.
-RotorCase Case() {
-  RotorCase rc = ReadDeck(DataPath("h151.deck"));
+Case SampleCase() {
+  Case rc = ReadDeck(DataPath("h151.deck"));
   for (const Observer& o : GroundLine(30, -600.0, 40.0, 25.0)) rc.observers.push_back(o);
   return rc;
 }
@@ -57,7 +57,7 @@ TEST(SimdLevels, EveryLevelGivesTheSameBits) {
     GTEST_SKIP() << "only one SIMD level is available here (" << levels.front()
                  << "): nothing to compare";
   }
-  const RotorCase rc = Case();
+  const Case rc = SampleCase();
   std::vector<CaseRun> runs(4);
   runs[0] = {RunOptions{}, "exact, 10 harmonics, automatic samples"};
   runs[1].options.harmonics = 40;

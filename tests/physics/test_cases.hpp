@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 #include "heron/units.hpp"
 
 #ifndef HERON_SOURCE_DIR
@@ -84,9 +84,9 @@ struct HoverRotor {
   }
 };
 
-inline RotorCase MakeCase(std::vector<Rotor> rotors, const std::vector<Vec3>& observers,
+inline Case MakeCase(std::vector<Rotor> rotors, const std::vector<Vec3>& observers,
                           double c0 = 340.0) {
-  RotorCase rc;
+  Case rc;
   rc.title = "physics test case";
   rc.source_name = "physics-test";
   rc.source_format = "test";

@@ -15,8 +15,8 @@ namespace heron::physics_test {
 namespace {
 
 // The h151 rotor heard along a 40-point ground line under the flight path.
-RotorCase GroundLineCase() {
-  RotorCase rc = ReadDeck(DataPath("h151.deck"));
+Case GroundLineCase() {
+  Case rc = ReadDeck(DataPath("h151.deck"));
   rc.observers = GroundLine(40, -300.0, 15.0, 40.0);
   return rc;
 }
@@ -35,7 +35,7 @@ void ExpectBitwiseEqual(const std::vector<double>& a, const std::vector<double>&
 class ThreadCount : public ::testing::TestWithParam<Mode> {};
 
 TEST_P(ThreadCount, ResultIndependentOfThreadCount) {
-  const RotorCase rc = GroundLineCase();
+  const Case rc = GroundLineCase();
   RunOptions options;
   options.mode = GetParam();
   options.threads = 1;

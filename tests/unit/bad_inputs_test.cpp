@@ -17,7 +17,7 @@
 
 #include "heron/config_reader.hpp"
 #include "heron/error.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 namespace {
@@ -72,7 +72,7 @@ TEST_P(BadInput, IsRejectedWithTheExpectedMessage) {
   }
   std::string message;
   try {
-    const RotorCase rotor_case = ReadCase(input.string());
+    const Case rotor_case = ReadCase(input.string());
     if (StartsWith(name, "heron1-")) ValidateForHeron1(rotor_case);
   } catch (const InputError& e) {
     message = e.what();

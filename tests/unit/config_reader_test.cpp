@@ -65,8 +65,8 @@ void ExpectSameSeries(const AzimuthSeries& a, const AzimuthSeries& b, const std:
 }
 
 TEST(ConfigReader, H34TomlEqualsH151Deck) {
-  const RotorCase deck = ReadDeck(kSource + "/configs/h151.deck");
-  const RotorCase toml = ReadConfig(kSource + "/configs/h34-level-flight.toml");
+  const Case deck = ReadDeck(kSource + "/configs/h151.deck");
+  const Case toml = ReadConfig(kSource + "/configs/h34-level-flight.toml");
   EXPECT_EQ(toml.source_format, "toml");
   EXPECT_EQ(toml.title, deck.title);
   EXPECT_EQ(toml.c0, deck.c0);
@@ -112,7 +112,7 @@ TEST(ConfigReader, H34TomlEqualsH151Deck) {
 }
 
 TEST(ConfigReader, OriginsNameTheKeys) {
-  const RotorCase c = ParseConfig(Replace(kSmall, "[[rotor]]\n", "[[rotor]]\nname = \"main\"\n"),
+  const Case c = ParseConfig(Replace(kSmall, "[[rotor]]\n", "[[rotor]]\nname = \"main\"\n"),
                                   "case.toml");
   EXPECT_EQ(c.rotors[0].origin, "case.toml:5: rotor[0] \"main\"");
   EXPECT_EQ(c.observers[0].origin, "case.toml:2:14: observers[0]");
@@ -130,7 +130,7 @@ TEST(ConfigReader, OriginsNameTheKeys) {
 }
 
 TEST(ConfigReader, DefaultsApply) {
-  const RotorCase c = ParseConfig(kSmall, "case.toml");
+  const Case c = ParseConfig(kSmall, "case.toml");
   EXPECT_EQ(c.rho0, 1.225) << "standard sea level density";
   const Rotor& r = c.rotors[0];
   EXPECT_EQ(r.flap_hinge, 0.0);
@@ -195,8 +195,8 @@ r_over_R = 0.75
 normal_force = { cos = [444.82216152605, 44.482216152605], sin = [22.2411080763025] }
 normal_deflection = { cos = [0.03048] }
 )";
-  const RotorCase a = ParseConfig(imperial, "imperial.toml");
-  const RotorCase b = ParseConfig(si, "si.toml");
+  const Case a = ParseConfig(imperial, "imperial.toml");
+  const Case b = ParseConfig(si, "si.toml");
   const auto near = [](double x, double y) { return std::abs(x - y) <= 1e-12 * (1 + std::abs(y)); };
   EXPECT_PRED2(near, a.c0, b.c0);
   EXPECT_PRED2(near, a.rho0, b.rho0);
@@ -226,7 +226,7 @@ TEST(ConfigReader, SamplesGiveATimeHistory) {
                              "samples = [1.0, 2.0, 3.0, 2.0, 1.0, 0.0]");
   text = Replace(text, "normal_force = { cos = [147.1, -13.08], sin = [81.15] }",
                  "normal_force = { samples = [100, 100, 100, 100, 100, 100] }");
-  const RotorCase c = ParseConfig(text, "case.toml");
+  const Case c = ParseConfig(text, "case.toml");
   const Rotor& r = c.rotors[0];
   EXPECT_EQ(r.form, InputForm::kTimeHistory);
   EXPECT_EQ(r.heron1.M, 6) << "M defaults to the samples' length";

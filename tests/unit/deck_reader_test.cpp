@@ -72,7 +72,7 @@ class Deck {
 constexpr int kCard1 = 4, kCard2 = 5, kCard3 = 6, kCard4 = 7, kCard5 = 8, kCard6 = 9;
 constexpr int kFirstObserver = 85, kLastLine = 86;
 
-RotorCase Read(const std::string& text) { return ToRotorCase(ParseDeck(text, "h151.deck")); }
+Case Read(const std::string& text) { return ToRotorCase(ParseDeck(text, "h151.deck")); }
 
 // The message of the InputError that reading `text` throws ("" if none).
 std::string ErrorOf(const std::string& text) {
@@ -94,7 +94,7 @@ std::string ErrorOf(const std::string& text) {
 
 TEST(DeckReader, FieldsMayTouch) {
   // Two F10.0 fields with no blank between them, as punched cards allow.
-  const RotorCase c = Read(Deck().Set(kFirstObserver, "281.71782916.9547303").Text());
+  const Case c = Read(Deck().Set(kFirstObserver, "281.71782916.9547303").Text());
   EXPECT_EQ(c.observers[0].position[0], 281.717829 * kMetrePerFoot);
   EXPECT_EQ(c.observers[0].position[1], 16.9547303 * kMetrePerFoot);
   EXPECT_EQ(c.observers[0].position[2], 0.0);
@@ -141,7 +141,7 @@ TEST(DeckReader, ExponentWithoutDigitsIsRejected) {
 }
 
 TEST(DeckReader, H151ReadsTheSampleCase) {
-  const RotorCase c = ReadDeck(kH151Path);
+  const Case c = ReadDeck(kH151Path);
   EXPECT_EQ(c.source_format, "heron1-deck");
   EXPECT_EQ(c.source_name, kH151Path);
   EXPECT_EQ(c.title.substr(0, 10), "CASE H.1.5");
@@ -260,8 +260,8 @@ TEST(DeckReader, IND1AndIND2GiveSameSeries) {
   }
   text += deck.Line(kFirstObserver) + "\n" + deck.Line(kLastLine) + "\n";
 
-  const RotorCase sampled = ToRotorCase(ParseDeck(text, "ind1.deck"));
-  const RotorCase harmonic = ReadDeck(kH151Path);
+  const Case sampled = ToRotorCase(ParseDeck(text, "ind1.deck"));
+  const Case harmonic = ReadDeck(kH151Path);
   const Rotor& a = harmonic.rotors[0];
   const Rotor& b = sampled.rotors[0];
   EXPECT_EQ(b.form, InputForm::kTimeHistory);
@@ -289,7 +289,7 @@ TEST(DeckReader, TwoRotorsAreReadInOrder) {
     text += (line == kCard2 ? std::string("      300.       28.        4.        1.        1.        0.")
                             : deck.Line(line)) + "\n";
   text += deck.Line(kFirstObserver) + "\n" + deck.Line(kLastLine) + "\n";
-  const RotorCase c = ToRotorCase(ParseDeck(text, "two.deck"));
+  const Case c = ToRotorCase(ParseDeck(text, "two.deck"));
   ASSERT_EQ(c.rotors.size(), 2u);
   EXPECT_EQ(c.rotors[0].omega, RadPerSecFromRpm(217.0));
   EXPECT_EQ(c.rotors[1].omega, RadPerSecFromRpm(300.0));
@@ -303,7 +303,7 @@ TEST(DeckReader, CrlfLinesAndTrailingBlankLinesAreAccepted) {
   std::istringstream in(Deck().Text());
   for (std::string line; std::getline(in, line);) text += line + "\r\n";
   text += "\r\n   \n";
-  const RotorCase c = Read(text);
+  const Case c = Read(text);
   EXPECT_EQ(c.observers.size(), 2u);
   EXPECT_EQ(c.observers[1].position[0], -200.0 * kMetrePerFoot);
 }
@@ -441,7 +441,7 @@ TEST(DeckReader, ValidateRejectsHingeOffsetBeyondRadius) {
 }
 
 TEST(DeckReader, Heron1NeedsMAMultipleOfB) {
-  const RotorCase c = Read(Deck().Set(kCard3, "  30   7   2  10   0  10   0").Text());
+  const Case c = Read(Deck().Set(kCard3, "  30   7   2  10   0  10   0").Text());
   try {
     ValidateForHeron1(c);
     ADD_FAILURE() << "M = 30, B = 4 accepted for --mode heron1";
@@ -454,7 +454,7 @@ TEST(DeckReader, Heron1NeedsMAMultipleOfB) {
 }
 
 TEST(DeckReader, Heron1NeedsTwoAzimuthStations) {
-  const RotorCase c =
+  const Case c =
       Read(Deck().Set(kCard3, "   1   7   2  10   0  10   0").SetField(kCard2, 3, "1.").Text());
   EXPECT_THROW(ValidateForHeron1(c), InputError);
 }

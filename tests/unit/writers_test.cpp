@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "heron/run.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 
 namespace heron {
 namespace {
@@ -47,13 +47,13 @@ RotorSpectra MakeSpectra(const std::string& label, std::vector<int> members, dou
 
 // Two rotors, one coherent group, three observers, four harmonics.
 struct Sample {
-  RotorCase rotor_case;
+  Case rotor_case;
   Footprint footprint;
 };
 
 Sample MakeSample() {
   Sample sample;
-  RotorCase& c = sample.rotor_case;
+  Case& c = sample.rotor_case;
   c.title = "SYNTHETIC CASE\nFOR THE WRITERS";
   c.source_name = "synthetic.deck";
   c.source_text = "   2   3       1117.  0.002378\n";

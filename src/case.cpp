@@ -1,4 +1,4 @@
-// Validation of a RotorCase (whatever file it came from) and the derived
+// Validation of a Case (whatever file it came from) and the derived
 // rotor quantities. Messages name the origin strings the readers set, so a
 // violation points at a card (file:line) or a TOML key.
 
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "heron/error.hpp"
-#include "heron/rotor_case.hpp"
+#include "heron/case.hpp"
 #include "heron/units.hpp"
 
 namespace heron {
@@ -38,7 +38,7 @@ void CheckFinite(ErrorList& errors, const std::string& where, const std::string&
 
 double Rotor::BladePassageFrequencyHz() const { return num_blades * omega / (2.0 * kPi); }
 
-void Validate(const RotorCase& rotor_case) {
+void Validate(const Case& rotor_case) {
   ErrorList errors;
   const std::string& file = rotor_case.source_name;
   if (!(rotor_case.c0 > 0))
@@ -104,7 +104,7 @@ void Validate(const RotorCase& rotor_case) {
   errors.ThrowIfAny();
 }
 
-void ValidateForHeron1(const RotorCase& rotor_case) {
+void ValidateForHeron1(const Case& rotor_case) {
   ErrorList errors;
   // A deck's origin is card 3's columns; a TOML origin is the key path.
   const std::string subject = rotor_case.source_format == "heron1-deck"

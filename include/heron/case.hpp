@@ -1,6 +1,6 @@
-// RotorCase: a validated case in SI units, whatever file it came from.
+// Case: a validated case in SI units, whatever file it came from.
 //
-// Conventions (EQUATIONS.md): shaft axes x' forward, y' starboard, z' down the
+// Conventions (docs/EQUATIONS.md): shaft axes x' forward, y' starboard, z' down the
 // shaft; fixed axes X, Y, Z with Z up; blade azimuth psi measured from -x',
 // positive clockwise seen from above; blade b (0-based) sits at
 // psi0 + 2 pi b / B + Omega t.
@@ -87,7 +87,7 @@ struct Rotor {
   double StationRadius(int n) const { return radius * stations[n].r_over_R; }  // m
 };
 
-struct RotorCase {
+struct Case {
   std::string title;
   std::string source_name;   // file name as given
   std::string source_text;   // the input file's full text
@@ -104,9 +104,9 @@ struct RotorCase {
 // Checks what every mode needs (positive c0, R, Omega, whole blade count,
 // r/R in (0, 1], finite values); readers call it. Throws InputError listing
 // every violation.
-void Validate(const RotorCase& rotor_case);
+void Validate(const Case& rotor_case);
 
 // Additional checks of the 1969 discretisation (M >= 2, M / B whole).
-void ValidateForHeron1(const RotorCase& rotor_case);
+void ValidateForHeron1(const Case& rotor_case);
 
 }  // namespace heron
