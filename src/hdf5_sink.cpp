@@ -70,6 +70,8 @@ struct Hdf5Sink::State {
   };
   std::vector<Source> sources;
   Handle total_oaspl, total_dba;
+  // A block's values in the datasets' order, kept from block to block.
+  std::vector<double> spl, pc, ps, fr, oa, da, column, total_oa, total_da;
   Handle x_scale, y_scale, harmonic_scale, observer_scale;
 #ifdef HERON_WITH_MPI  // a file opened on `comm` by every rank alike
   MPI_Comm comm = MPI_COMM_NULL;  // MPI_COMM_NULL: a serial file
@@ -468,7 +470,14 @@ void Hdf5Sink::WriteBlock(const BlockView& view) {
   count3.insert(count3.begin(), static_cast<hsize_t>(s.kmax));
 
   const std::size_t K = static_cast<std::size_t>(s.kmax);
-  std::vector<double> spl(K * count), pc(K * count), ps(K * count), fr(K * count), oa(count), da(count);
+  std::vector<double>& spl = s.spl;
+  std::vector<double>& pc = s.pc;
+  std::vector<double>& ps = s.ps;
+  std::vector<double>& fr = s.fr;
+  std::vector<double>& oa = s.oa;
+  std::vector<double>& da = s.da;
+  for (std::vector<double>* v : {&spl, &pc, &ps, &fr}) v->resize(K * count);
+  for (std::vector<double>* v : {&oa, &da, &s.column, &s.total_oa, &s.total_da}) v->resize(count);
   std::size_t index = 0;
   auto write_source = [&](const RotorSpectra& r) {
     const SourceLevels& levels = view.levels.sources[index];
@@ -496,7 +505,7 @@ void Hdf5Sink::WriteBlock(const BlockView& view) {
     s.Write(src.oaspl, start2, count2, oa, "oaspl_" + src.tag);
     s.Write(src.dba, start2, count2, da, "dba_" + src.tag);
     if (s.per_observer_hub) {
-      std::vector<double> column(count);
+      std::vector<double>& column = s.column;
       for (int i = 0; i < 3; ++i) {
         for (std::size_t j = 0; j < count; ++j) column[j] = r.retarded_hub[j * 3 + i];
         s.Write(src.hub[i], start2, count2, column, "retarded_hub");
@@ -506,7 +515,8 @@ void Hdf5Sink::WriteBlock(const BlockView& view) {
   };
   for (const auto& r : block.rotors) write_source(r);
   for (const auto& g : block.groups) write_source(g);
-  std::vector<double> total_oa(count), total_da(count);
+  std::vector<double>& total_oa = s.total_oa;
+  std::vector<double>& total_da = s.total_da;
   for (std::size_t j = 0; j < count; ++j) {
     total_oa[j] = Stored(view.levels.total_oaspl_db[j]);
     total_da[j] = Stored(view.levels.total_dba_db[j]);

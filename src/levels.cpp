@@ -6,7 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "heron/units.hpp"
+#include "tsan_sync.hpp"
 
 namespace heron {
 
@@ -49,40 +53,34 @@ double AWeightedLevelDb(std::span<const double> spl_db, std::span<const double> 
 
 namespace {
 
-SourceLevels LevelsOf(const RotorSpectra& r, bool independent) {
-  constexpr double kNone = -std::numeric_limits<double>::infinity();
-  const std::size_t J = r.num_observers();
+constexpr double kNone = -std::numeric_limits<double>::infinity();
+
+// The levels of source r at observer j into `out`; `levels` and `freqs` are
+// scratch for the finite levels and their frequencies.
+void LevelsAt(const RotorSpectra& r, std::size_t j, SourceLevels& out, std::vector<double>& levels,
+              std::vector<double>& freqs) {
   const std::size_t K = static_cast<std::size_t>(r.num_harmonics);
-  SourceLevels out;
-  out.num_harmonics = r.num_harmonics;
-  out.independent = independent;
-  out.spl_db.resize(J * K);
-  out.oaspl_db.resize(J);
-  out.dba_db.resize(J);
-  std::vector<double> levels, freqs;
-  for (std::size_t j = 0; j < J; ++j) {
-    levels.clear();
-    freqs.clear();
-    for (std::size_t k = 0; k < K; ++k) {
-      const std::size_t i = j * K + k;
-      const double level = r.SplDb(static_cast<int>(j), static_cast<int>(k + 1));
-      out.spl_db[i] = level;
-      if (std::isfinite(level)) {
-        levels.push_back(level);
-        freqs.push_back(r.frequency_hz[i]);
-      }
+  levels.clear();
+  freqs.clear();
+  for (std::size_t k = 0; k < K; ++k) {
+    const std::size_t i = j * K + k;
+    const double level = r.SplDb(static_cast<int>(j), static_cast<int>(k + 1));
+    out.spl_db[i] = level;
+    if (std::isfinite(level)) {
+      levels.push_back(level);
+      freqs.push_back(r.frequency_hz[i]);
     }
-    const double o = OverallLevelDb(levels), a = AWeightedLevelDb(levels, freqs);
-    out.oaspl_db[j] = std::isfinite(o) ? o : kNone;
-    out.dba_db[j] = std::isfinite(a) ? a : kNone;
   }
-  return out;
+  const double o = OverallLevelDb(levels), a = AWeightedLevelDb(levels, freqs);
+  out.oaspl_db[j] = std::isfinite(o) ? o : kNone;
+  out.dba_db[j] = std::isfinite(a) ? a : kNone;
 }
 
 }  // namespace
 
-BlockLevels ComputeLevels(const Footprint& block) {
+void ComputeLevels(const Footprint& block, BlockLevels& out) {
   const std::size_t J = block.num_observers();
+  std::vector<const RotorSpectra*> sources;
   for (const auto* list : {&block.rotors, &block.groups}) {
     for (const RotorSpectra& r : *list) {
       const std::size_t JK = J * static_cast<std::size_t>(r.num_harmonics);
@@ -90,32 +88,57 @@ BlockLevels ComputeLevels(const Footprint& block) {
           r.retarded_hub.size() != J * 3 || r.hub_mach.size() != J || r.members.empty()) {
         throw std::runtime_error("levels: rotor " + r.label + ": spectra do not match the observers");
       }
+      sources.push_back(&r);
     }
   }
-  BlockLevels out;
-  for (const RotorSpectra& r : block.rotors) {
-    bool independent = true;
-    for (const RotorSpectra& g : block.groups)
-      if (std::find(g.members.begin(), g.members.end(), r.members[0]) != g.members.end()) independent = false;
-    out.sources.push_back(LevelsOf(r, independent));
-  }
-  for (const RotorSpectra& g : block.groups) out.sources.push_back(LevelsOf(g, true));
-  std::vector<double> total_oa(J, 0.0), total_da(J, 0.0);  // energies
-  for (const SourceLevels& s : out.sources) {
-    if (!s.independent) continue;
-    for (std::size_t j = 0; j < J; ++j) {
-      if (!std::isfinite(s.oaspl_db[j])) continue;
-      total_oa[j] += std::pow(10.0, s.oaspl_db[j] / 10.0);
-      total_da[j] += std::pow(10.0, s.dba_db[j] / 10.0);
+  // The arrays of the previous block are reused (resize keeps their pages).
+  out.sources.resize(sources.size());
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    const RotorSpectra& r = *sources[i];
+    SourceLevels& l = out.sources[i];
+    l.num_harmonics = r.num_harmonics;
+    l.independent = true;
+    if (i < block.rotors.size()) {
+      for (const RotorSpectra& g : block.groups)
+        if (std::find(g.members.begin(), g.members.end(), r.members[0]) != g.members.end()) l.independent = false;
     }
+    l.spl_db.resize(J * static_cast<std::size_t>(r.num_harmonics));
+    l.oaspl_db.resize(J);
+    l.dba_db.resize(J);
   }
-  constexpr double kNone = -std::numeric_limits<double>::infinity();
   out.total_oaspl_db.resize(J);
   out.total_dba_db.resize(J);
-  for (std::size_t j = 0; j < J; ++j) {
-    out.total_oaspl_db[j] = total_oa[j] > 0 ? 10.0 * std::log10(total_oa[j]) : kNone;
-    out.total_dba_db[j] = total_da[j] > 0 ? 10.0 * std::log10(total_da[j]) : kNone;
-  }
+  // Every observer's levels depend on its own harmonics only: one task per
+  // range of observers, the same operations in the same order at any thread
+  // count.
+  auto range_levels = [&](const tbb::blocked_range<std::size_t>& range) {
+    std::vector<double> levels, freqs;
+    for (std::size_t j = range.begin(); j != range.end(); ++j) {
+      double total_oa = 0.0, total_da = 0.0;  // energies of the independent sources
+      for (std::size_t i = 0; i < sources.size(); ++i) {
+        SourceLevels& l = out.sources[i];
+        LevelsAt(*sources[i], j, l, levels, freqs);
+        if (!l.independent || !std::isfinite(l.oaspl_db[j])) continue;
+        total_oa += std::pow(10.0, l.oaspl_db[j] / 10.0);
+        total_da += std::pow(10.0, l.dba_db[j] / 10.0);
+      }
+      out.total_oaspl_db[j] = total_oa > 0 ? 10.0 * std::log10(total_oa) : kNone;
+      out.total_dba_db[j] = total_da > 0 ? 10.0 * std::log10(total_da) : kNone;
+    }
+  };
+  const char token = 0;
+  TsanRelease(&token);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, J, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    TsanAcquire(&token);
+    range_levels(r);
+    TsanRelease(&token);
+  });
+  TsanAcquire(&token);
+}
+
+BlockLevels ComputeLevels(const Footprint& block) {
+  BlockLevels out;
+  ComputeLevels(block, out);
   return out;
 }
 

@@ -49,6 +49,7 @@ void RunCase(const Case& rc, const RunOptions& options, std::span<Sink* const> s
   for (const ObserverSet& set : sets) s.observers += set.size();
 
   std::size_t done = 0, run_first = 0;
+  BlockLevels levels;  // reused block after block
   for (std::size_t index = 0; index < sets.size(); ++index) {
     const ObserverSet& set = sets[index];
     const bool plain = index == 0 && !rc.observers.empty();
@@ -63,7 +64,7 @@ void RunCase(const Case& rc, const RunOptions& options, std::span<Sink* const> s
       s.evaluation_s += block.spectra.wall_seconds;
       MergeConvergence(s.convergence, block.convergence, options.mode);
       s.groups = block.spectra.groups.size();
-      const BlockLevels levels = ComputeLevels(block.spectra);
+      ComputeLevels(block.spectra, levels);
       const BlockView view{set, plain, block.first, run_first + block.first, block.positions, block.spectra, levels};
       for (Sink* sink : sinks)
         if (sink->Wants(set, plain)) sink->WriteBlock(view);

@@ -47,5 +47,9 @@ struct BlockLevels {
 };
 
 BlockLevels ComputeLevels(const Footprint& block);
+// The same into `out`, reusing its arrays (a streamed run keeps one for all
+// its blocks). Observers are evaluated in parallel (oneTBB); the values do
+// not depend on the thread count.
+void ComputeLevels(const Footprint& block, BlockLevels& out);
 
 }  // namespace heron
