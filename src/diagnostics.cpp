@@ -4,22 +4,11 @@
 
 #include "diagnostics.hpp"
 
-#include <cstdio>
 #include <string>
 
 #include "heron/error.hpp"
 
 namespace heron {
-namespace {
-
-std::string FormatDouble(double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.4g", v);
-  return buffer;
-}
-
-}  // namespace
-
 void CheckDiagnostics(const Case& rc, const std::vector<ObserverOutcome>& outcomes,
                       std::size_t J, const ObserverNamer& name_of) {
   const int H = static_cast<int>(rc.rotors.size());
@@ -41,15 +30,15 @@ void CheckDiagnostics(const Case& rc, const std::vector<ObserverOutcome>& outcom
       }
       if (d.min_distance < 0.5 * rotor.radius) {
         ThrowInputError(where, who + ", station " + std::to_string(d.min_distance_station + 1),
-                        "an observer at least 0.5 R = " + FormatDouble(0.5 * rotor.radius) +
+                        "an observer at least 0.5 R = " + FormatDouble(0.5 * rotor.radius, "%.4g") +
                             " m from every blade station (compact sources)",
-                        "a distance of " + FormatDouble(d.min_distance) + " m");
+                        "a distance of " + FormatDouble(d.min_distance, "%.4g") + " m");
       }
       if (d.min_doppler <= 0.05) {
         ThrowInputError(where, who + ", station " + std::to_string(d.min_doppler_station + 1),
                         "a source Mach number toward the observer below 0.95 (the compact "
                         "formulation fails as it approaches 1)",
-                        "M_r = " + FormatDouble(1.0 - d.min_doppler));
+                        "M_r = " + FormatDouble(1.0 - d.min_doppler, "%.4g"));
       }
       if (d.non_finite) {
         ThrowInputError(where, who, "finite pressure harmonics", "a non-finite value");

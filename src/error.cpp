@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace heron {
 
@@ -12,6 +13,12 @@ std::string FormatInputError(const std::string& where, const std::string& subjec
   if (!subject.empty()) message += ": " + subject;
   message += ": expected " + expected + ", found " + found;
   return message;
+}
+
+std::string FormatDouble(double value, const char* format) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  return buffer;
 }
 
 std::string FormatNumber(double value) {

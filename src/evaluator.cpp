@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "heron/error.hpp"
 #include "heron/levels.hpp"
 #include "heron/units.hpp"
 
@@ -47,12 +48,6 @@ bool NeedsLimitScan(const Rotor& rotor, const RotorPhaseOne& p1, const Vec3& x0,
   // The observer-hub offset changes by at most V (T + u) over the window.
   const double u_max = (d + p1.max_extent + speed * T) / (c0 - speed);
   return d - p1.max_extent - speed * (T + u_max) < 0.5 * rotor.radius;
-}
-
-std::string FormatDouble(double v, const char* format) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
 }
 
 }  // namespace
@@ -167,8 +162,12 @@ std::string DescribeConvergence(Mode mode, const ConvergenceSummary& cs) {
                      FormatDouble(cs.max_change_db, "%.2e") + " dB (criterion " +
                      FormatDouble(kConvergenceDb, "%g") + " dB for harmonics within " +
                      FormatDouble(kLevelWindowDb, "%g") + " dB of the strongest)";
-  if (cs.max_change_db > kConvergenceDb) text += " NOT CONVERGED";
+  if (!Converged(mode, cs)) text += " NOT CONVERGED";
   return text;
+}
+
+bool Converged(Mode mode, const ConvergenceSummary& cs) {
+  return mode == Mode::kHeron1 || cs.max_change_db <= kConvergenceDb;
 }
 
 }  // namespace heron

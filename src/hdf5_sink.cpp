@@ -438,17 +438,8 @@ void Hdf5Sink::WriteBlock(const BlockView& view) {
     ~Reset() { flag = false; }
   } reset{s.block_write};
 #endif
-  const std::size_t count = block.rotors.empty() ? 0 : block.rotors[0].hub_mach.size();
-  for (const auto* list : {&block.rotors, &block.groups}) {
-    for (const RotorSpectra& r : *list) {
-      const std::size_t K = static_cast<std::size_t>(r.num_harmonics);
-      if (r.frequency_hz.size() != count * K || r.p_cos_pa.size() != count * K ||
-          r.p_sin_pa.size() != count * K || r.retarded_hub.size() != count * 3 || r.hub_mach.size() != count) {
-        throw std::runtime_error("cannot write " + s.target + ": rotor " + r.label +
-                                 ": spectra do not match the observers");
-      }
-    }
-  }
+  // The spectra's shapes were checked by ComputeLevels.
+  const std::size_t count = block.num_observers();
 #ifdef HERON_WITH_MPI  // an empty block still takes part in the collective writes
   if (count == 0 && s.comm == MPI_COMM_NULL) return;
 #else

@@ -31,7 +31,6 @@ std::string Summary::BriefReport() const {
 void RunCase(const Case& rc, const RunOptions& options, std::span<Sink* const> sinks, Summary* summary,
              const RunControl& control) {
   const auto start = std::chrono::steady_clock::now();
-  options.Validate();
   const ThreadScope threads(options.threads);
   LocalScheduler local;
   BlockScheduler& scheduler = control.scheduler != nullptr ? *control.scheduler : local;
@@ -62,7 +61,7 @@ void RunCase(const Case& rc, const RunOptions& options, std::span<Sink* const> s
       const std::size_t count = std::min(step, n - first);
       const EvaluatedBlock block = scheduler.Evaluate(rc, *phase_one, set, plain, first, count);
       s.evaluation_s += block.spectra.wall_seconds;
-      MergeConvergence(s.convergence, block.convergence, options.mode);
+      MergeConvergence(s.convergence, block.spectra.convergence, options.mode);
       s.groups = block.spectra.groups.size();
       ComputeLevels(block.spectra, levels);
       const BlockView view{set, plain, block.first, run_first + block.first, block.positions, block.spectra, levels};

@@ -237,11 +237,7 @@ int RunSweep(const SweepRequest& request) {
     if (rank == 0) std::cerr << "heron: error: " << f.message << "\n";
     return f.code;
   };
-  try {
-    args.options.Validate();
-  } catch (const OptionError& e) {
-    return fail({2, e.what()});
-  }
+  if (const Failure f = CaptureFailure([&] { args.options.Validate(); }); f.code != 0) return fail(f);
   if (args.hdf5_path.empty()) args.hdf5_path = fs::path(args.list_path).stem().string() + ".h5";
 
   std::vector<SweepCase> cases;
@@ -305,7 +301,7 @@ int RunSweep(const SweepRequest& request) {
         std::fprintf(stderr, "heron: sweep: case %zu/%zu %s: %zu observers, %.3f s%s%s\n", i + 1, cases.size(),
                      cases[i].name.c_str(), n, s, ranks > 1 ? ", rank " : "",
                      ranks > 1 ? std::to_string(rank).c_str() : "");
-        if (c.max_change_db > 0.001 && args.options.mode == Mode::kExact)
+        if (!Converged(args.options.mode, c))
           std::fprintf(stderr, "heron: sweep: case %s: %s\n", cases[i].name.c_str(), c.criterion.c_str());
       }
     });

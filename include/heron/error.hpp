@@ -19,6 +19,9 @@ class InputError : public std::runtime_error {
 std::string FormatInputError(const std::string& where, const std::string& subject,
                              const std::string& expected, const std::string& found);
 
+// `value` printed with a printf format for one double ("%.4g").
+std::string FormatDouble(double value, const char* format);
+
 // Shortest text that reads back as the same double ("8.5344", "nan", "-inf"),
 // for the "found" part of a message.
 std::string FormatNumber(double value);

@@ -3,9 +3,9 @@
 // (heron run, heron sweep, the MPI driver) validates them here, once.
 #pragma once
 
-#include <stdexcept>
-#include <utility>
 #include <string>
+
+#include "heron/error.hpp"
 
 namespace heron {
 
@@ -13,17 +13,11 @@ enum class Mode { kExact, kHeron1 };
 const char* ToString(Mode mode);
 bool FromString(const std::string& text, Mode& mode);
 
-// A rejected option: which one (as on the command line) and why.
-class OptionError : public std::invalid_argument {
+// A rejected option, named as on the command line, and why: bad input
+// (exit status 2) like a rejected case.
+class OptionError : public InputError {
  public:
-  OptionError(std::string option, const std::string& reason)
-      : std::invalid_argument(option + " " + reason), option_(std::move(option)), reason_(reason) {}
-  const std::string& option() const { return option_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string option_;
-  std::string reason_;
+  OptionError(const std::string& option, const std::string& reason) : InputError(option + " " + reason) {}
 };
 
 struct RunOptions {

@@ -35,8 +35,11 @@ struct ConvergenceSummary {
   double max_change_db = 0.0;  // largest level change between the two finest estimates
 };
 
-// The convergence line of a run, and the merge of blocks' summaries.
+// The convergence line of a run, whether it meets the criterion (heron1
+// mode always does: its discretisation is fixed), and the merge of blocks'
+// summaries.
 std::string DescribeConvergence(Mode mode, const ConvergenceSummary& summary);
+bool Converged(Mode mode, const ConvergenceSummary& summary);
 void MergeConvergence(ConvergenceSummary& total, const ConvergenceSummary& block, Mode mode);
 
 struct Footprint {

@@ -49,8 +49,7 @@ Footprint EvaluateFootprint(const Case& rotor_case, const RunOptions& options);
 struct EvaluatedBlock {
   std::size_t first = 0;
   std::vector<Vec3> positions;  // m, fixed axes
-  Footprint spectra;
-  ConvergenceSummary convergence;  // of every observer this process evaluated for the block
+  Footprint spectra;  // its convergence: of every observer this process evaluated for the block
 };
 
 // How RunCase has its blocks evaluated. LocalScheduler: here, on oneTBB.

@@ -127,11 +127,7 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
     return 0;
   }
 #endif
-  try {
-    args.options.Validate();
-  } catch (const OptionError& e) {
-    throw InputError(e.what());
-  }
+  args.options.Validate();  // before any output file is created
 
   const Case rotor_case = ReadCase(args.case_path);
   std::vector<std::unique_ptr<Sink>> owned;

@@ -136,13 +136,15 @@ class DistributedScheduler final : public BlockScheduler {
     timings_.wait_s += Now() - t0;
 
     EvaluatedBlock block;
-    for (const Piece& p : pieces) MergeConvergence(block.convergence, p.block.convergence, empty_.mode);
+    ConvergenceSummary convergence;
+    for (const Piece& p : pieces) MergeConvergence(convergence, p.block.convergence, empty_.mode);
     t0 = Now();
     // Rank r writes the epoch's rows [rows r / P, rows (r + 1) / P).
     std::vector<std::size_t> bounds(ranks + 1);
     for (std::size_t r = 0; r <= ranks; ++r) bounds[r] = epoch_first + rows * r / ranks * row_;
     bounds[ranks] = epoch_first + epoch_count;
     Agreed(comm_, [&] { block.spectra = Redistribute(comm_, rank_, ranks_, empty_, pieces, bounds); });
+    block.spectra.convergence = convergence;
     timings_.io_s += Now() - t0;
     block.first = bounds[rank_];
     block.positions.resize(bounds[rank_ + 1] - bounds[rank_]);

@@ -28,7 +28,6 @@ void ForEachArray(Footprint& f, F&& visit) {
   }
 }
 
-std::size_t Observers(const Footprint& f) { return f.rotors.empty() ? 0 : f.rotors[0].hub_mach.size(); }
 
 // The observers [first, first + count) of a set from packed pieces (per
 // piece: its first observer, its count, then its arrays as ForEachArray
@@ -101,7 +100,7 @@ Footprint Redistribute(MPI_Comm comm, int rank, int ranks, const Footprint& shap
   // Per destination: parts [first, count, arrays...] of the pieces.
   std::vector<std::vector<double>> out(static_cast<std::size_t>(ranks));
   for (Piece& p : pieces) {
-    const std::size_t n = Observers(p.block);
+    const std::size_t n = p.block.num_observers();
     for (int d = 0; d < ranks; ++d) {
       const std::size_t lo = std::max(p.first, bounds[d]), hi = std::min(p.first + n, bounds[d + 1]);
       if (lo >= hi) continue;
@@ -166,7 +165,7 @@ Footprint GatherEpoch(MPI_Comm comm, int rank, int ranks, const Footprint& shape
   // Packed: per piece its first observer and count, then its arrays.
   std::vector<double> packed;
   for (Piece& p : pieces) {
-    const std::size_t n = p.block.rotors.empty() ? 0 : p.block.rotors[0].hub_mach.size();
+    const std::size_t n = p.block.num_observers();
     packed.push_back(static_cast<double>(p.first));
     packed.push_back(static_cast<double>(n));
     ForEachArray(p.block, [&](std::vector<double>& v, std::size_t) { packed.insert(packed.end(), v.begin(), v.end()); });
