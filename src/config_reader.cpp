@@ -195,7 +195,7 @@ Rotor ConfigParser::ReadRotor(const toml::table& t, int index) {
   rotor.heron1.K1 = harmonics(K1, "flap_harmonics", {&flap});
   rotor.heron1.K2 = harmonics(K2, "lag_harmonics", {&lag});
 
-  // The same conversion helpers as the deck's ToRotorCase.
+  // The same conversion helpers as the deck's ToCase.
   const auto convert = [](const RawSeries& r, double factor) {
     if (!r.given) return AzimuthSeries::Constant(0.0);  // omitted: zero
     return r.sampled ? SeriesFromSamples(r.samples, factor)

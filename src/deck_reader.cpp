@@ -467,7 +467,7 @@ DeckCards ParseDeck(const std::string& text, const std::string& file_name) {
   return cards;
 }
 
-Case ToRotorCase(const DeckCards& cards) {
+Case ToCase(const DeckCards& cards) {
   // The deck is in the report's units (Table II); every conversion to SI
   // happens in this function, by the shared factors of legacy_units.hpp.
   const InputUnits deck = InputUnits::Imperial();
@@ -549,7 +549,7 @@ std::string ReadInputFile(const std::string& path) {
 }
 
 Case ReadDeck(const std::string& path) {
-  return ToRotorCase(ParseDeck(ReadInputFile(path), path));
+  return ToCase(ParseDeck(ReadInputFile(path), path));
 }
 
 }  // namespace heron

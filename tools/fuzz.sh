@@ -6,7 +6,7 @@
 #   bash tools/fuzz.sh [SECONDS]          e.g. bash tools/fuzz.sh 600
 #   HERON_FUZZ_RUNS=1000000 bash tools/fuzz.sh 3600   # stop each at 10^6 executions
 #
-# Targets: deck_fuzzer (ParseDeck + ToRotorCase + Validate + ValidateForHeron1)
+# Targets: deck_fuzzer (ParseDeck + ToCase + Validate + ValidateForHeron1)
 # and config_fuzzer (ParseConfig, which validates, + ValidateForHeron1). Only
 # heron::InputError may leave the readers; any other exception, a sanitizer
 # report, an input taking more than 5 s or using more than 2 GB is a finding.

@@ -1,6 +1,6 @@
 // The HERON 1 card deck (Table II; DECK-FORMAT.md): fixed 80-column cards in
 // the report's imperial units. ReadDeck parses the cards into DeckCards (the
-// Table II fields, unconverted), and ToRotorCase is the only place where deck
+// Table II fields, unconverted), and ToCase is the only place where deck
 // values are converted to SI.
 #pragma once
 
@@ -53,9 +53,9 @@ struct DeckCards {
 DeckCards ParseDeck(const std::string& text, const std::string& file_name);
 
 // Converts to SI (the only conversion of deck values) and validates.
-Case ToRotorCase(const DeckCards& cards);
+Case ToCase(const DeckCards& cards);
 
-// ParseDeck + ToRotorCase on a file.
+// ParseDeck + ToCase on a file.
 Case ReadDeck(const std::string& path);
 
 // The whole text of an input file (decks and TOML cases). Throws InputError

@@ -1,5 +1,5 @@
 // The conversions of input values to SI, shared by the card deck
-// (ToRotorCase) and the TOML reader, so that a TOML case in imperial units
+// (ToCase) and the TOML reader, so that a TOML case in imperial units
 // and the deck it mirrors go through the same arithmetic and give bit-equal
 // Case numbers. Each function multiplies by one factor of units.hpp;
 // for SI input the factor is 1, which leaves the value unchanged exactly.

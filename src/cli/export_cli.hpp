@@ -1,4 +1,4 @@
-// The command line of `heron export`, header-only (CLI11), for src/main.cpp:
+// The command line of `heron export`, header-only (CLI11), for src/cli/main.cpp:
 //
 //   heron::ExportOptions export_options;
 //   CLI::App* export_command = app.add_subcommand("export", "...");

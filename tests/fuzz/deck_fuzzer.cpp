@@ -1,5 +1,5 @@
 // libFuzzer target: the HERON 1 card-deck reader and every check a deck goes
-// through before the engine runs (ParseDeck -> ToRotorCase, which calls
+// through before the engine runs (ParseDeck -> ToCase, which calls
 // Validate -> ValidateForHeron1). Any input may be rejected, but only with
 // heron::InputError: any other exception escapes, terminates and is reported
 // as a crash, as are sanitizer findings and hangs (tools/fuzz.sh).
@@ -16,8 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const heron::DeckCards cards = heron::ParseDeck(text, "fuzz.deck");
-    const heron::Case rotor_case = heron::ToRotorCase(cards);
-    heron::Validate(rotor_case);  // ToRotorCase validated: must pass again
+    const heron::Case rotor_case = heron::ToCase(cards);
+    heron::Validate(rotor_case);  // ToCase validated: must pass again
     heron::ValidateForHeron1(rotor_case);
   } catch (const heron::InputError& e) {
     // The message must name the file: every rejection says where.

@@ -5,7 +5,7 @@
 // - 0.001 dB between N = 256 and 2N = 512 source-time samples per
 //   revolution for k = 1..10 on h151: the trapezoidal rule on a periodic,
 //   smooth integrand converges spectrally; 0.001 dB is exact mode's own
-//   convergence criterion (footprint.cpp), so a fixed N = 256 must meet it.
+//   convergence criterion (evaluator.cpp), so a fixed N = 256 must meet it.
 // - heron1 vs exact below 1.5 dB for k = 1..4 at both sample observers:
 //   docs/EQUATIONS.md, "The published sample and the 1969 discretisation": the
 //   9-sample history (M / B = 36 / 4) aliases harmonics 3 and 4 by up to

@@ -72,7 +72,7 @@ class Deck {
 constexpr int kCard1 = 4, kCard2 = 5, kCard3 = 6, kCard4 = 7, kCard5 = 8, kCard6 = 9;
 constexpr int kFirstObserver = 85, kLastLine = 86;
 
-Case Read(const std::string& text) { return ToRotorCase(ParseDeck(text, "h151.deck")); }
+Case Read(const std::string& text) { return ToCase(ParseDeck(text, "h151.deck")); }
 
 // The message of the InputError that reading `text` throws ("" if none).
 std::string ErrorOf(const std::string& text) {
@@ -260,7 +260,7 @@ TEST(DeckReader, IND1AndIND2GiveSameSeries) {
   }
   text += deck.Line(kFirstObserver) + "\n" + deck.Line(kLastLine) + "\n";
 
-  const Case sampled = ToRotorCase(ParseDeck(text, "ind1.deck"));
+  const Case sampled = ToCase(ParseDeck(text, "ind1.deck"));
   const Case harmonic = ReadDeck(kH151Path);
   const Rotor& a = harmonic.rotors[0];
   const Rotor& b = sampled.rotors[0];
@@ -289,7 +289,7 @@ TEST(DeckReader, TwoRotorsAreReadInOrder) {
     text += (line == kCard2 ? std::string("      300.       28.        4.        1.        1.        0.")
                             : deck.Line(line)) + "\n";
   text += deck.Line(kFirstObserver) + "\n" + deck.Line(kLastLine) + "\n";
-  const Case c = ToRotorCase(ParseDeck(text, "two.deck"));
+  const Case c = ToCase(ParseDeck(text, "two.deck"));
   ASSERT_EQ(c.rotors.size(), 2u);
   EXPECT_EQ(c.rotors[0].omega, RadPerSecFromRpm(217.0));
   EXPECT_EQ(c.rotors[1].omega, RadPerSecFromRpm(300.0));
