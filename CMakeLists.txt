@@ -70,6 +70,8 @@ add_library(heron_core STATIC
   src/memory.cpp
   # levels
   src/levels.cpp
+  # propagation
+  src/propagation.cpp
   # sinks
   src/output_file.cpp
   src/hdf5_handle.cpp
