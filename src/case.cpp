@@ -122,4 +122,13 @@ void ValidateForHeron1(const Case& rotor_case) {
   errors.ThrowIfAny();
 }
 
+std::string DescribePropagation(const Case& rotor_case, bool free_field) {
+  if (!rotor_case.air) return "";
+  if (free_field) return "free field (--free-field: the case's air is ignored)";
+  const Air& air = *rotor_case.air;
+  return "atmospheric absorption ISO 9613-1 (" + FormatNumber(air.temperature_k - kZeroCelsiusK) + " deg C, " +
+         FormatNumber(air.relative_humidity_pct) + " % relative humidity, " + FormatNumber(air.pressure_kpa) +
+         " kPa), no ground";
+}
+
 }  // namespace heron

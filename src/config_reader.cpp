@@ -14,6 +14,7 @@
 #include "heron/config_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -26,6 +27,7 @@
 #include "heron/deck_reader.hpp"
 #include "heron/error.hpp"
 #include "heron/georeference.hpp"
+#include "heron/propagation.hpp"
 #include "heron/units.hpp"
 #include "heron/legacy_units.hpp"
 
@@ -242,11 +244,47 @@ Case ConfigParser::Parse(const std::string& text) {
   const bool si = units_.metre_per_length == 1.0;
 
   if (const toml::table* atmosphere = ReadTable(root, "", "atmosphere", true)) {
-    CheckKeys(*atmosphere, "atmosphere", {"speed_of_sound", "density"});
-    if (const auto c = ReadNumber(*atmosphere, "atmosphere", "speed_of_sound", true,
-                                  si ? "m/s" : "ft/s")) {
+    CheckKeys(*atmosphere, "atmosphere",
+              {"speed_of_sound", "density", "temperature", "relative_humidity", "pressure"});
+    // The air's state: temperature in deg C and pressure in kPa in either
+    // unit system. With the humidity too, ISO 9613-1 absorption applies.
+    const auto celsius = ReadNumber(*atmosphere, "atmosphere", "temperature", false, "deg C");
+    if (celsius) {
+      RequireRange(*celsius >= -60.0 && *celsius <= 60.0, *atmosphere, "temperature", "atmosphere",
+                   "a temperature from -60 to 60 deg C", *celsius);
+    }
+    const auto c = ReadNumber(*atmosphere, "atmosphere", "speed_of_sound", !celsius, si ? "m/s" : "ft/s");
+    if (c) {
       RequireRange(*c > 0, *atmosphere, "speed_of_sound", "atmosphere", "speed_of_sound > 0", *c);
       rotor_case.c0 = units_.Speed(*c);  // converted to m/s here
+    }
+    if (celsius) {
+      const double c_air = SpeedOfSoundInAir(*celsius + kZeroCelsiusK);
+      if (!c) {
+        rotor_case.c0 = c_air;
+      } else if (*c > 0 && std::abs(rotor_case.c0 / c_air - 1.0) > 0.005) {
+        errors_.Add(Where(*atmosphere->get("speed_of_sound")), "atmosphere.speed_of_sound",
+                    "a speed of sound within 0.5 % of the temperature's (" + FormatNumber(c_air) + " m/s at " +
+                        FormatNumber(*celsius) + " deg C, or give one of the two)",
+                    FormatNumber(rotor_case.c0) + " m/s");
+      }
+    }
+    const auto humidity = ReadNumber(*atmosphere, "atmosphere", "relative_humidity", false, "%");
+    const auto pressure = ReadNumber(*atmosphere, "atmosphere", "pressure", false, "kPa");
+    if (humidity) {
+      RequireRange(*humidity >= 0.0 && *humidity <= 100.0, *atmosphere, "relative_humidity", "atmosphere",
+                   "a relative humidity from 0 to 100 %", *humidity);
+      if (!celsius) {
+        errors_.Add(Where(*atmosphere->get("relative_humidity")), "atmosphere.relative_humidity",
+                    "atmosphere.temperature beside it (absorption needs both)", "no temperature");
+      }
+    }
+    if (pressure) {
+      RequireRange(*pressure > 0.0, *atmosphere, "pressure", "atmosphere", "a pressure > 0 kPa", *pressure);
+    }
+    if (celsius && humidity) {
+      rotor_case.air = Air{*celsius + kZeroCelsiusK, *humidity, pressure.value_or(101.325)};
+      rotor_case.air_origin = Where(*atmosphere) + ": atmosphere";
     }
     // The equations do not use the density; the default is standard sea level.
     rotor_case.rho0 = 1.225;

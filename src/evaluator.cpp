@@ -119,6 +119,20 @@ ObserverOutcome EvaluateRotorAtObserver(const Case& rc, const PhaseOne& phase_on
     spec.p_sin_pa[j * K + k] = S[k];
     spec.frequency_hz[j * K + k] = (k + 1) * spec.blade_passage_hz / (1.0 - m0);
   }
+  if (phase_one.air) {
+    // ISO 9613-1 absorption along the path from the hub at emission to the
+    // observer, at the frequency the observer hears: the amplitude falls by
+    // alpha(f) d dB.
+    double d2 = 0.0;
+    for (int i = 0; i < 3; ++i) d2 += (x0[i] - hub.retarded_hub[i]) * (x0[i] - hub.retarded_hub[i]);
+    const double d = std::sqrt(d2);
+    for (int k = 0; k < K; ++k) {
+      const double alpha = AbsorptionDbPerM(spec.frequency_hz[j * K + k], *phase_one.air);
+      const double factor = std::pow(10.0, -alpha * d / 20.0);
+      spec.p_cos_pa[j * K + k] *= factor;
+      spec.p_sin_pa[j * K + k] *= factor;
+    }
+  }
   for (int i = 0; i < 3; ++i) spec.retarded_hub[j * 3 + i] = hub.retarded_hub[i];
   spec.hub_mach[j] = m0;
   return out;

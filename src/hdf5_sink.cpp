@@ -325,6 +325,17 @@ Hdf5Sink::Hdf5Sink(const std::string& path, const Case& rotor_case, const RunOpt
                     "rotors whose blade-passage frequencies agree (relative 1e-9) add coherently "
                     "(C and S summed) in a group source rotors<a>_<b>; the totals oaspl and dba "
                     "add the independent sources (groups and rotors in no group) by energy");
+  // Written only for a case that gives the air (a case without it is free
+  // field, as in 1969, and its file is as it always was).
+  if (const std::string propagation = DescribePropagation(rotor_case, options.free_field); !propagation.empty()) {
+    s.StringAttribute(s.file, "propagation", propagation);
+    if (!options.free_field) {
+      const Air& air = *rotor_case.air;
+      s.DoubleAttribute(s.file, "air_temperature_c", {air.temperature_k - kZeroCelsiusK});
+      s.DoubleAttribute(s.file, "air_relative_humidity_pct", {air.relative_humidity_pct});
+      s.DoubleAttribute(s.file, "air_pressure_kpa", {air.pressure_kpa});
+    }
+  }
 }
 
 Hdf5Sink::~Hdf5Sink() = default;

@@ -2,11 +2,13 @@
 // it; immutable during Phase II.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "heron/coefficients.hpp"
 #include "heron/kinematics.hpp"
 #include "heron/options.hpp"
+#include "heron/propagation.hpp"
 #include "heron/source_table.hpp"
 
 namespace heron {
@@ -29,6 +31,7 @@ struct PhaseOne {
   RunOptions options;
   Geometry geometry = Geometry::kCorrect;
   std::vector<RotorPhaseOne> rotors;
+  std::optional<Air> air;  // the case's air unless the run is free field: absorption applies
 };
 
 }  // namespace heron

@@ -4,6 +4,8 @@
 
 namespace heron {
 
+double SpeedOfSoundInAir(double temperature_k) { return 343.2 * std::sqrt(temperature_k / 293.15); }
+
 double AbsorptionDbPerM(double f, const Air& air) {
   constexpr double kT0 = 293.15;     // reference temperature, K
   constexpr double kT01 = 273.16;    // triple-point isotherm, K

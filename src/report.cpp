@@ -116,6 +116,9 @@ void PrintReport(const Case& rotor_case, const Footprint& footprint, const Block
         "speed of sound c0 = %.6g m/s (%.6g ft/s), density rho0 = %.6g kg/m^3 (%.6g slug/ft^3)\n",
         rotor_case.c0, rotor_case.c0 * kFtPerM, rotor_case.rho0,
         rotor_case.rho0 / kKgPerM3PerSlugPerFt3);
+  if (const std::string propagation = DescribePropagation(rotor_case, footprint.free_field); !propagation.empty()) {
+    Print(out, "propagation: %s\n", propagation.c_str());
+  }
   Print(out, "%zu rotors, %zu observers; SPL in dB re 20 uPa (rms); C, S signed peak Pa\n",
         rotor_case.rotors.size(), rotor_case.observers.size());
 

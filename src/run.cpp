@@ -25,7 +25,7 @@ std::string Summary::BriefReport() const {
                 observers, sets, rotors, groups, ToString(options.mode), options.as_printed ? " (AS PRINTED)" : "",
                 harmonics > 0 ? std::to_string(harmonics).c_str() : "KMAX", threads, simd_level.c_str(),
                 evaluation_s, total_s, evaluation_s > 0 ? observers / evaluation_s : 0.0);
-  return line;
+  return propagation.empty() ? std::string(line) : std::string(line) + "; " + propagation;
 }
 
 void RunCase(const Case& rc, const RunOptions& options, std::span<Sink* const> sinks, Summary* summary,
@@ -42,6 +42,7 @@ void RunCase(const Case& rc, const RunOptions& options, std::span<Sink* const> s
   s.threads = threads.threads();
   s.simd_level = ActiveSimdLevel();
   s.rotors = rc.rotors.size();
+  s.propagation = DescribePropagation(rc, options.free_field);
 
   const std::vector<ObserverSet> sets = RunSets(rc);
   s.sets = sets.size();

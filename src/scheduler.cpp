@@ -50,6 +50,7 @@ Footprint EvaluateObservers(const Case& rc, const PhaseOne& phase_one,
   Footprint fp;
   fp.mode = options.mode;
   fp.as_printed = options.as_printed;
+  fp.free_field = options.free_field;
   for (int h = 0; h < H; ++h)
     fp.rotors.push_back(MakeSpectra(rc.rotors[h], h, phase_one.rotors[h].num_harmonics, J));
   std::vector<ObserverOutcome> outcomes(J * H);

@@ -35,6 +35,7 @@ set(HERON_PHYSICS_TESTS
   physics/h151_published_test.cpp
   physics/heron1_baseline_test.cpp
   physics/simd_levels_test.cpp
+  physics/absorption_test.cpp
 )
 set(HERON_E2E_TESTS
   e2e/cli_test.cpp

@@ -14,6 +14,7 @@
 
 #include "heron/georeference.hpp"
 #include "heron/observers.hpp"
+#include "heron/propagation.hpp"
 
 namespace heron {
 
@@ -94,6 +95,10 @@ struct Case {
   std::string source_format; // "heron1-deck" or "toml"
   double c0 = 0.0;           // speed of sound, m/s
   double rho0 = 0.0;         // air density, kg/m^3 (the equations do not use it)
+  // The air's state when the case gives temperature and humidity: each
+  // harmonic is then attenuated by ISO 9613-1 absorption; none: no absorption.
+  std::optional<Air> air;
+  std::string air_origin;    // where it was given, for messages
   std::vector<Rotor> rotors;
   std::vector<Observer> observers;         // the plain list ("points"): deck cards, TOML `observers`
   std::vector<ObserverSet> observer_sets;  // named sets of the TOML case
@@ -105,6 +110,12 @@ struct Case {
 // r/R in (0, 1], finite values); readers call it. Throws InputError listing
 // every violation.
 void Validate(const Case& rotor_case);
+
+// The propagation a run of the case applies, for outputs to record:
+// "atmospheric absorption ISO 9613-1 (15 deg C, 70 % relative humidity,
+// 101.325 kPa)", "free field (--free-field)" when the case's air is ignored,
+// and "" for a case without air (free field, as in 1969).
+std::string DescribePropagation(const Case& rotor_case, bool free_field);
 
 // Additional checks of the 1969 discretisation (M >= 2, M / B whole).
 void ValidateForHeron1(const Case& rotor_case);

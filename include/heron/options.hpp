@@ -26,6 +26,7 @@ struct RunOptions {
   int harmonics = 10;        // exact mode: blade-passage harmonics reported
   int threads = 0;           // 0: all cores
   int samples = 0;           // exact mode: source-time samples per revolution, 0 = automatic
+  bool free_field = false;   // ignore the case's air: no absorption
 
   // Throws OptionError for a combination no run accepts (--as-printed
   // without heron1, harmonics < 1, samples not 0 or a multiple of 8 >= 16,

@@ -10,6 +10,12 @@ struct Air {
   double pressure_kpa = 101.325;         // kPa
 };
 
+inline constexpr double kZeroCelsiusK = 273.15;
+
+// The speed of sound in air at T (K): 343.2 sqrt(T / 293.15 K) m/s
+// (ISO 9613-1:1993, eq. A.5 with its reference temperature).
+double SpeedOfSoundInAir(double temperature_k);
+
 // ISO 9613-1:1993 pure-tone atmospheric absorption coefficient (eqs. 3-5 and
 // annex B's saturation vapour pressure), dB per metre, at f (Hz).
 double AbsorptionDbPerM(double frequency_hz, const Air& air);

@@ -45,6 +45,7 @@ void MergeConvergence(ConvergenceSummary& total, const ConvergenceSummary& block
 struct Footprint {
   Mode mode = Mode::kExact;
   bool as_printed = false;
+  bool free_field = false;           // the run ignored the case's air
   std::vector<RotorSpectra> rotors;  // one per rotor, input order
   std::vector<RotorSpectra> groups;  // coherent combinations of >= 2 rotors
   ConvergenceSummary convergence;

@@ -42,9 +42,11 @@ struct Summary {
   double evaluation_s = 0.0;  // Phase II, summed over blocks
   double total_s = 0.0;       // RunCase from start to end; a driver may add its own reading time
   ConvergenceSummary convergence;
+  std::string propagation;  // DescribePropagation: "" for a case without air
 
   // "N observers in S set(s), R rotors, G groups, mode M, K harmonics,
-  // T threads (L kernels), evaluation E s, total T s, R observers/s"
+  // T threads (L kernels), evaluation E s, total T s, R observers/s",
+  // then "; <propagation>" when the case gives the air.
   std::string BriefReport() const;
 };
 

@@ -69,6 +69,8 @@ void AddEvaluationOptions(CLI::App& command, std::string& mode, RunOptions& opti
                      "exact mode: source samples per revolution, 0 = automatic (default)")
       ->check(CLI::NonNegativeNumber)
       ->type_name("N");
+  command.add_flag("--free-field", options.free_field,
+                   "ignore the case's [atmosphere] temperature and humidity: no absorption");
   command.add_option("--compression", compression,
                      "deflate level of the HDF5 datasets, 0 = none (default 1: smaller and slower)")
       ->check(CLI::Range(0, 9))

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "heron/deck_reader.hpp"
@@ -380,6 +381,54 @@ speed_of_sound = 340.0
 rpm = 200.0
 )",
                   "case.toml:5:1: rotor: expected an array of tables ([[rotor]]), found a table");
+}
+
+TEST(ConfigReader, TemperatureAndHumidityGiveTheAirAndTheSpeedOfSound) {
+  // Imperial case: temperature stays in deg C and pressure in kPa.
+  const Case c = ParseConfig(Replace(kSmall, "speed_of_sound = 1117.0",
+                                     "temperature = 15.0\nrelative_humidity = 70.0\npressure = 95.0"),
+                             "case.toml");
+  ASSERT_TRUE(c.air.has_value()) << "temperature and humidity given: absorption expected";
+  EXPECT_DOUBLE_EQ(c.air->temperature_k, 288.15);
+  EXPECT_DOUBLE_EQ(c.air->relative_humidity_pct, 70.0);
+  EXPECT_DOUBLE_EQ(c.air->pressure_kpa, 95.0);
+  // c = 343.2 sqrt(T / 293.15 K) m/s (ISO 9613-1).
+  EXPECT_NEAR(c.c0, 343.2 * std::sqrt(288.15 / 293.15), 1e-12) << "speed of sound from the temperature";
+}
+
+TEST(ConfigReader, NoHumidityMeansNoAbsorption) {
+  const Case c = ParseConfig(kSmall, "case.toml");
+  EXPECT_FALSE(c.air.has_value()) << "a case without humidity is free field";
+  const Case t = ParseConfig(Replace(kSmall, "speed_of_sound = 1117.0", "temperature = 15.0"), "case.toml");
+  EXPECT_FALSE(t.air.has_value()) << "temperature alone sets the speed of sound only";
+}
+
+TEST(ConfigReader, RejectsASpeedOfSoundThatDisagreesWithTheTemperature) {
+  // 1117 ft/s = 340.46 m/s; at 30 deg C the air's is 349.0 m/s (2.5 % apart).
+  EXPECT_REJECTED(Replace(kSmall, "speed_of_sound = 1117.0", "speed_of_sound = 1117.0\ntemperature = 30.0"),
+                  "case.toml:4:18: atmosphere.speed_of_sound: expected a speed of sound within 0.5 % of the "
+                  "temperature's");
+  // Within 0.5 %: accepted, the given speed kept.
+  const Case c =
+      ParseConfig(Replace(kSmall, "speed_of_sound = 1117.0", "speed_of_sound = 1117.0\ntemperature = 15.0"),
+                  "case.toml");
+  EXPECT_DOUBLE_EQ(c.c0, 1117.0 * kMetrePerFoot);
+}
+
+TEST(ConfigReader, RejectsAirOutsideItsRanges) {
+  EXPECT_REJECTED(Replace(kSmall, "speed_of_sound = 1117.0", "temperature = 75.0"),
+                  "atmosphere.temperature: expected a temperature from -60 to 60 deg C, found 75");
+  EXPECT_REJECTED(Replace(kSmall, "speed_of_sound = 1117.0", "temperature = 15.0\nrelative_humidity = 101.0"),
+                  "atmosphere.relative_humidity: expected a relative humidity from 0 to 100 %, found 101");
+  EXPECT_REJECTED(Replace(kSmall, "speed_of_sound = 1117.0", "temperature = 15.0\nrelative_humidity = -1.0"),
+                  "atmosphere.relative_humidity: expected a relative humidity from 0 to 100 %, found -1");
+  EXPECT_REJECTED(Replace(kSmall, "speed_of_sound = 1117.0", "relative_humidity = 50.0"),
+                  "atmosphere.speed_of_sound");  // required without a temperature
+  EXPECT_REJECTED(Replace(kSmall, "speed_of_sound = 1117.0", "speed_of_sound = 1117.0\nrelative_humidity = 50.0"),
+                  "atmosphere.relative_humidity: expected atmosphere.temperature beside it");
+  EXPECT_REJECTED(Replace(kSmall, "speed_of_sound = 1117.0",
+                          "temperature = 15.0\nrelative_humidity = 50.0\npressure = 0.0"),
+                  "atmosphere.pressure: expected a pressure > 0 kPa, found 0");
 }
 
 }  // namespace
