@@ -123,12 +123,17 @@ void ValidateForHeron1(const Case& rotor_case) {
 }
 
 std::string DescribePropagation(const Case& rotor_case, bool free_field) {
-  if (!rotor_case.air) return "";
-  if (free_field) return "free field (--free-field: the case's air is ignored)";
-  const Air& air = *rotor_case.air;
-  return "atmospheric absorption ISO 9613-1 (" + FormatNumber(air.temperature_k - kZeroCelsiusK) + " deg C, " +
-         FormatNumber(air.relative_humidity_pct) + " % relative humidity, " + FormatNumber(air.pressure_kpa) +
-         " kPa), no ground";
+  if (!rotor_case.air && !rotor_case.ground) return "";
+  if (free_field) return "free field (--free-field: the case's air and ground are ignored)";
+  std::string text = "no absorption";
+  if (rotor_case.air) {
+    const Air& air = *rotor_case.air;
+    text = "atmospheric absorption ISO 9613-1 (" + FormatNumber(air.temperature_k - kZeroCelsiusK) + " deg C, " +
+           FormatNumber(air.relative_humidity_pct) + " % relative humidity, " + FormatNumber(air.pressure_kpa) +
+           " kPa)";
+  }
+  text += rotor_case.ground ? ", rigid ground at Z = " + FormatNumber(rotor_case.ground->height) + " m" : ", no ground";
+  return text;
 }
 
 }  // namespace heron

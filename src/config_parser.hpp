@@ -34,6 +34,8 @@ class ConfigParser : private TomlKeyReader {
   std::optional<std::vector<double>> ReadAxis(const toml::table& table, const std::string& path,
                                               std::string_view key, int axis, double offset,
                                               const std::string& unit);
+  void ReadGround(const toml::table& table, Case& rotor_case);
+  void CheckObserversAboveGround(const Case& rotor_case);
   void ReadGeoreference(const toml::table& table, Case& rotor_case);
 
   InputUnits units_;

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -228,7 +229,7 @@ Case ConfigParser::Parse(const std::string& text) {
   rotor_case.source_name = file_;
   rotor_case.source_text = text;
   rotor_case.source_format = "toml";
-  CheckKeys(root, "", {"title", "units", "observers", "atmosphere", "rotor", "observer_set",
+  CheckKeys(root, "", {"title", "units", "observers", "atmosphere", "ground", "rotor", "observer_set",
                        "georeference"});
   rotor_case.title = ReadString(root, "", "title", false).value_or("");
 
@@ -295,6 +296,8 @@ Case ConfigParser::Parse(const std::string& text) {
     }
   }
 
+  if (const toml::table* ground = ReadTable(root, "", "ground", false)) ReadGround(*ground, rotor_case);
+
   const toml::node* rotors = root.get("rotor");
   if (!rotors) {
     errors_.Add(file_, "rotor", "one or more [[rotor]] tables", "no such key");
@@ -339,6 +342,7 @@ Case ConfigParser::Parse(const std::string& text) {
         ReadObserverSet(*array.get(i)->as_table(), static_cast<int>(i), rotor_case);
     }
   }
+  if (rotor_case.ground) CheckObserversAboveGround(rotor_case);
   if (const toml::table* geo = ReadTable(root, "", "georeference", false)) {
     ReadGeoreference(*geo, rotor_case);
   }
@@ -347,6 +351,47 @@ Case ConfigParser::Parse(const std::string& text) {
   errors_.ThrowIfAny();
   Validate(rotor_case);
   return rotor_case;
+}
+
+void ConfigParser::ReadGround(const toml::table& table, Case& rotor_case) {
+  CheckKeys(table, "ground", {"type", "height"});
+  const std::string type = ReadString(table, "ground", "type", false).value_or("none");
+  const double height = units_.Length(ReadNumber(table, "ground", "height", false, units_.metre_per_length == 1.0 ? "m" : "ft").value_or(0.0));
+  if (type == "rigid") {
+    rotor_case.ground = Ground{height};
+    rotor_case.ground_origin = Where(table) + ": ground";
+  } else if (type == "impedance") {
+    errors_.Add(Where(*table.get("type")), "ground.type",
+                "\"none\" or \"rigid\" (an impedance ground is not supported yet)", "\"impedance\"");
+  } else if (type != "none") {
+    errors_.Add(Where(*table.get("type")), "ground.type", "\"none\" or \"rigid\"", "\"" + type + "\"");
+  }
+}
+
+void ConfigParser::CheckObserversAboveGround(const Case& rotor_case) {
+  const double ground = rotor_case.ground->height;
+  const auto below = [&](const std::string& where, const std::string& who, double z) {
+    errors_.Add(where, who, "an observer on or above the ground plane Z = " + FormatNumber(ground) + " m",
+                "Z = " + FormatNumber(z) + " m");
+  };
+  for (std::size_t j = 0; j < rotor_case.observers.size(); ++j) {
+    const Observer& o = rotor_case.observers[j];
+    if (o.position[2] < ground) below(o.origin, "observer " + std::to_string(j + 1), o.position[2]);
+  }
+  for (const ObserverSet& set : rotor_case.observer_sets) {
+    // The set's lowest point: every kind's Z is known without listing it.
+    double lowest = std::numeric_limits<double>::infinity();
+    switch (set.kind) {
+      case ObserverSetKind::kGrid: lowest = set.z; break;
+      case ObserverSetKind::kList:
+        for (const Vec3& p : set.points) lowest = std::min(lowest, p[2]);
+        break;
+      case ObserverSetKind::kSphere:
+        for (double e : set.elevation) lowest = std::min(lowest, set.centre[2] + set.radius * std::sin(e));
+        break;
+    }
+    if (lowest < ground) below(set.origin, "observer set " + set.name + " (its lowest point)", lowest);
+  }
 }
 
 void ConfigParser::ReadGeoreference(const toml::table& table, Case& rotor_case) {

@@ -61,8 +61,11 @@ EvaluatorScratch::EvaluatorScratch(int max_harmonics, int max_history) {
   scratch.resize(SourceTimeScratchSize(max_harmonics));
 }
 
-ObserverOutcome EvaluateRotorAtObserver(const Case& rc, const PhaseOne& phase_one, int h, const Vec3& x0,
-                                        std::size_t j, EvaluatorScratch& w, RotorSpectra& spec) {
+namespace {
+
+// Rotor h's harmonics C_k, S_k at x0 into w.C, w.S, by the mode's algorithm
+// and convergence policy.
+ObserverOutcome Harmonics(const Case& rc, const PhaseOne& phase_one, int h, const Vec3& x0, EvaluatorScratch& w) {
   const RunOptions& options = phase_one.options;
   const Geometry geometry = phase_one.geometry;
   std::vector<double>& C = w.C;
@@ -112,29 +115,81 @@ ObserverOutcome EvaluateRotorAtObserver(const Case& rc, const PhaseOne& phase_on
       if (out.change_db <= kConvergenceDb || count >= last) break;
     }
   }
+  return out;
+}
+
+// The factor ISO 9613-1 absorption leaves of an amplitude at frequency f
+// after a path of d metres: alpha(f) d dB.
+double Absorbed(const std::optional<Air>& air, double frequency_hz, double d) {
+  if (!air) return 1.0;
+  return std::pow(10.0, -AbsorptionDbPerM(frequency_hz, *air) * d / 20.0);
+}
+
+double Distance(const Vec3& a, const double (&b)[3]) {
+  double d2 = 0.0;
+  for (int i = 0; i < 3; ++i) d2 += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(d2);
+}
+
+void Merge(KernelDiagnostics& into, const KernelDiagnostics& other) {
+  if (other.min_doppler < into.min_doppler) {
+    into.min_doppler = other.min_doppler;
+    into.min_doppler_station = other.min_doppler_station;
+  }
+  if (other.min_distance < into.min_distance) {
+    into.min_distance = other.min_distance;
+    into.min_distance_station = other.min_distance_station;
+  }
+  into.non_finite = into.non_finite || other.non_finite;
+  if (other.emission_failed && !into.emission_failed) {
+    into.emission_failed = true;
+    into.emission_failed_station = other.emission_failed_station;
+  }
+}
+
+}  // namespace
+
+ObserverOutcome EvaluateRotorAtObserver(const Case& rc, const PhaseOne& phase_one, int h, const Vec3& x0,
+                                        std::size_t j, EvaluatorScratch& w, RotorSpectra& spec) {
+  const RunOptions& options = phase_one.options;
+  const Rotor& rotor = rc.rotors[h];
+  const int K = phase_one.rotors[h].num_harmonics;
+  ObserverOutcome out = Harmonics(rc, phase_one, h, x0, w);
   const HubRetardation hub = RetardHub(rotor, x0, rc.c0);
   const double m0 = options.as_printed ? hub.mach_1969 : hub.mach;
+  // Absorption along the path from the hub at emission to the observer, at
+  // the frequency the observer hears.
+  const double d = Distance(x0, hub.retarded_hub);
   for (int k = 0; k < K; ++k) {
-    spec.p_cos_pa[j * K + k] = C[k];
-    spec.p_sin_pa[j * K + k] = S[k];
-    spec.frequency_hz[j * K + k] = (k + 1) * spec.blade_passage_hz / (1.0 - m0);
-  }
-  if (phase_one.air) {
-    // ISO 9613-1 absorption along the path from the hub at emission to the
-    // observer, at the frequency the observer hears: the amplitude falls by
-    // alpha(f) d dB.
-    double d2 = 0.0;
-    for (int i = 0; i < 3; ++i) d2 += (x0[i] - hub.retarded_hub[i]) * (x0[i] - hub.retarded_hub[i]);
-    const double d = std::sqrt(d2);
-    for (int k = 0; k < K; ++k) {
-      const double alpha = AbsorptionDbPerM(spec.frequency_hz[j * K + k], *phase_one.air);
-      const double factor = std::pow(10.0, -alpha * d / 20.0);
-      spec.p_cos_pa[j * K + k] *= factor;
-      spec.p_sin_pa[j * K + k] *= factor;
-    }
+    const double f = (k + 1) * spec.blade_passage_hz / (1.0 - m0);
+    const double a = Absorbed(phase_one.air, f, d);
+    spec.p_cos_pa[j * K + k] = phase_one.air ? w.C[k] * a : w.C[k];
+    spec.p_sin_pa[j * K + k] = phase_one.air ? w.S[k] * a : w.S[k];
+    spec.frequency_hz[j * K + k] = f;
   }
   for (int i = 0; i < 3; ++i) spec.retarded_hub[j * 3 + i] = hub.retarded_hub[i];
   spec.hub_mach[j] = m0;
+  if (phase_one.ground) {
+    // The reflected wave: the field at the observer's mirror image in the
+    // ground plane, by the same kernel (its own emission times, Doppler
+    // factor and direction), added per harmonic times the reflection
+    // coefficient (1 for rigid ground). Both analyses share the observer's
+    // time origin, so their C_k, S_k add coherently.
+    const Vec3 image{x0[0], x0[1], 2.0 * phase_one.ground->height - x0[2]};
+    const ObserverOutcome reflected = Harmonics(rc, phase_one, h, image, w);
+    Merge(out.diagnostics, reflected.diagnostics);
+    out.samples = std::max(out.samples, reflected.samples);
+    out.change_db = std::max(out.change_db, reflected.change_db);
+    const HubRetardation image_hub = RetardHub(rotor, image, rc.c0);
+    const double image_m0 = options.as_printed ? image_hub.mach_1969 : image_hub.mach;
+    const double image_d = Distance(image, image_hub.retarded_hub);
+    for (int k = 0; k < K; ++k) {
+      const double f = (k + 1) * spec.blade_passage_hz / (1.0 - image_m0);
+      const double q = Absorbed(phase_one.air, f, image_d);  // rigid: Q = 1
+      spec.p_cos_pa[j * K + k] += q * w.C[k];
+      spec.p_sin_pa[j * K + k] += q * w.S[k];
+    }
+  }
   return out;
 }
 

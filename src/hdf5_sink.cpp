@@ -329,11 +329,15 @@ Hdf5Sink::Hdf5Sink(const std::string& path, const Case& rotor_case, const RunOpt
   // field, as in 1969, and its file is as it always was).
   if (const std::string propagation = DescribePropagation(rotor_case, options.free_field); !propagation.empty()) {
     s.StringAttribute(s.file, "propagation", propagation);
-    if (!options.free_field) {
+    if (!options.free_field && rotor_case.air) {
       const Air& air = *rotor_case.air;
       s.DoubleAttribute(s.file, "air_temperature_c", {air.temperature_k - kZeroCelsiusK});
       s.DoubleAttribute(s.file, "air_relative_humidity_pct", {air.relative_humidity_pct});
       s.DoubleAttribute(s.file, "air_pressure_kpa", {air.pressure_kpa});
+    }
+    if (!options.free_field && rotor_case.ground) {
+      s.StringAttribute(s.file, "ground", "rigid");
+      s.DoubleAttribute(s.file, "ground_height_m", {rotor_case.ground->height});
     }
   }
 }

@@ -29,7 +29,10 @@ std::shared_ptr<const PhaseOne> ComputePhaseOne(const Case& rc, const RunOptions
   auto phase_one = std::make_shared<PhaseOne>();
   phase_one->options = options;
   phase_one->geometry = options.as_printed ? Geometry::kAsPrinted1969 : Geometry::kCorrect;
-  if (!options.free_field) phase_one->air = rc.air;
+  if (!options.free_field) {
+    phase_one->air = rc.air;
+    phase_one->ground = rc.ground;
+  }
   const Geometry geometry = phase_one->geometry;
   const int H = static_cast<int>(rc.rotors.size());
   phase_one->rotors.resize(H);

@@ -32,6 +32,7 @@ struct PhaseOne {
   Geometry geometry = Geometry::kCorrect;
   std::vector<RotorPhaseOne> rotors;
   std::optional<Air> air;  // the case's air unless the run is free field: absorption applies
+  std::optional<Ground> ground;  // the case's ground unless the run is free field: a reflected wave
 };
 
 }  // namespace heron

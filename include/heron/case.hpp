@@ -99,6 +99,9 @@ struct Case {
   // harmonic is then attenuated by ISO 9613-1 absorption; none: no absorption.
   std::optional<Air> air;
   std::string air_origin;    // where it was given, for messages
+  // A reflecting ground plane ([ground] type = "rigid"); none: free field.
+  std::optional<Ground> ground;
+  std::string ground_origin;
   std::vector<Rotor> rotors;
   std::vector<Observer> observers;         // the plain list ("points"): deck cards, TOML `observers`
   std::vector<ObserverSet> observer_sets;  // named sets of the TOML case
@@ -113,8 +116,9 @@ void Validate(const Case& rotor_case);
 
 // The propagation a run of the case applies, for outputs to record:
 // "atmospheric absorption ISO 9613-1 (15 deg C, 70 % relative humidity,
-// 101.325 kPa)", "free field (--free-field)" when the case's air is ignored,
-// and "" for a case without air (free field, as in 1969).
+// 101.325 kPa), rigid ground at Z = 0 m" and the like, "free field
+// (--free-field ...)" when the case's air and ground are ignored, and "" for
+// a case without either (free field, as in 1969).
 std::string DescribePropagation(const Case& rotor_case, bool free_field);
 
 // Additional checks of the 1969 discretisation (M >= 2, M / B whole).

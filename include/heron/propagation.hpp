@@ -10,6 +10,12 @@ struct Air {
   double pressure_kpa = 101.325;         // kPa
 };
 
+// A ground plane Z = height (fixed axes) that reflects the sound. Rigid:
+// reflection coefficient 1.
+struct Ground {
+  double height = 0.0;  // m
+};
+
 inline constexpr double kZeroCelsiusK = 273.15;
 
 // The speed of sound in air at T (K): 343.2 sqrt(T / 293.15 K) m/s

@@ -39,13 +39,7 @@ constexpr double kWindowDb = 60.0;  // below the m = 1 level, no comparison
 const double kAnglesDeg[] = {30, 60, 80, 100, 120, 150};
 const double kAzimuthsDeg[] = {0, 135};
 
-double GutinRms(const HoverRotor& h, int m, double s, double theta) {
-  const double B = h.blades, W = h.omega(), c = h.c0, Re = h.re();
-  const double bracket = -h.thrust * std::cos(theta) + h.torque * c / (W * Re * Re);
-  const double arg = m * B * W * Re * std::sin(theta) / c;
-  return m * B * W / (2.0 * std::sqrt(2.0) * kPi * c * s) * std::abs(bracket) *
-         std::cyl_bessel_j(static_cast<double>(m * h.blades), arg);
-}
+double GutinRms(const HoverRotor& h, int m, double s, double theta) { return std::abs(GutinPressure(h, m, s, theta)); }
 
 double Level(double p_rms) { return 20.0 * std::log10(p_rms / kReferencePressurePa); }
 

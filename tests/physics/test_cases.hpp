@@ -84,6 +84,17 @@ struct HoverRotor {
   }
 };
 
+// Gutin's hover formula (gutin_test.cpp states it) with its sign: the rms
+// pressure of harmonic m at distance s and angle theta from the thrust axis,
+// negative where the bracket times the Bessel function is.
+inline double GutinPressure(const HoverRotor& h, int m, double s, double theta) {
+  const double B = h.blades, W = h.omega(), c = h.c0, Re = h.re();
+  const double bracket = -h.thrust * std::cos(theta) + h.torque * c / (W * Re * Re);
+  const double arg = m * B * W * Re * std::sin(theta) / c;
+  return m * B * W / (2.0 * std::sqrt(2.0) * kPi * c * s) * bracket *
+         std::cyl_bessel_j(static_cast<double>(m * h.blades), arg);
+}
+
 inline Case MakeCase(std::vector<Rotor> rotors, const std::vector<Vec3>& observers,
                           double c0 = 340.0) {
   Case rc;

@@ -431,5 +431,19 @@ TEST(ConfigReader, RejectsAirOutsideItsRanges) {
                   "atmosphere.pressure: expected a pressure > 0 kPa, found 0");
 }
 
+TEST(ConfigReader, RigidGroundIsReadInCaseUnits) {
+  const Case c = ParseConfig(kSmall + "[ground]\ntype = \"rigid\"\nheight = -10.0\n", "case.toml");
+  ASSERT_TRUE(c.ground.has_value()) << "type = \"rigid\" expected a ground plane";
+  EXPECT_DOUBLE_EQ(c.ground->height, -10.0 * kMetrePerFoot);
+  EXPECT_FALSE(ParseConfig(kSmall + "[ground]\ntype = \"none\"\n", "case.toml").ground.has_value());
+}
+
+TEST(ConfigReader, RejectsObserversBelowTheGroundAndUnknownGrounds) {
+  EXPECT_REJECTED(kSmall + "[ground]\ntype = \"rigid\"\nheight = 1.0\n",
+                  "observer 1: expected an observer on or above the ground plane Z = 0.3048 m, found Z = 0 m");
+  EXPECT_REJECTED(kSmall + "[ground]\ntype = \"gravel\"\n", "ground.type: expected \"none\" or \"rigid\", found \"gravel\"");
+  EXPECT_REJECTED(kSmall + "[ground]\ntype = \"impedance\"\n", "an impedance ground is not supported yet");
+}
+
 }  // namespace
 }  // namespace heron

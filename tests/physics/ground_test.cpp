@@ -1,0 +1,96 @@
+// Rigid ground: the reflected wave from the observer's mirror image.
+//
+// - On the ground plane the image is the observer itself: every harmonic is
+//   exactly twice the free-field pressure, +20 log10 2 = 6.0206 dB.
+//   Tolerance 1e-9 dB: doubling is exact in binary, only the logarithm's
+//   rounding remains.
+// - A hovering rotor far away (300 R) at 45 degrees below the disc, over
+//   receiver heights 0..5 m: the level over free field must be the two-path
+//   interference 20 log10 |1 + (G2 / G1) e^{i k (R2 - R1)}|, k = 2 pi f / c,
+//   R1, R2 the direct and image path lengths and G1, G2 Gutin's far-field
+//   pressure (with its sign) along each path: the paths leave the rotor at
+//   angles up to 0.3 degree apart, which for harmonic 6 (Bessel order 12)
+//   changes the amplitude by several per cent. Tolerance 0.05 dB, as for
+//   Gutin's formula itself, where the two paths do not nearly cancel (the
+//   interference factor at least 0.7 of its maximum 2: near a null a small
+//   amplitude difference is a large level difference).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+#include "heron/run.hpp"
+#include "test_cases.hpp"
+
+namespace heron::physics_test {
+namespace {
+
+const double kSixDb = 20.0 * std::log10(2.0);
+
+TEST(RigidGround, ObserverOnTheGroundHearsEveryHarmonicSixDecibelsLouder) {
+  const HoverRotor hover;
+  Rotor rotor = hover.Build();
+  rotor.hub_position = {0.0, 0.0, 60.0};
+  const std::vector<Vec3> observers = {{300.0, 0.0, 0.0}, {-150.0, 90.0, 0.0}, {40.0, -500.0, 0.0}};
+  const Case free = MakeCase({rotor}, observers);
+  Case ground = free;
+  ground.ground = Ground{0.0};
+  RunOptions options;
+  options.harmonics = 6;
+  options.threads = 1;
+  const RotorSpectra a = EvaluateFootprint(free, options).rotors[0];
+  const RotorSpectra b = EvaluateFootprint(ground, options).rotors[0];
+  for (std::size_t j = 0; j < observers.size(); ++j) {
+    for (int k = 1; k <= options.harmonics; ++k) {
+      const int jj = static_cast<int>(j);
+      EXPECT_NEAR(b.SplDb(jj, k) - a.SplDb(jj, k), kSixDb, 1e-9)
+          << "observer " << j + 1 << ", harmonic " << k << ": on rigid ground the image is the observer";
+    }
+  }
+}
+
+TEST(RigidGround, FarFieldLevelsFollowTheTwoPathInterference) {
+  const HoverRotor hover;
+  Rotor rotor = hover.Build();
+  const double distance = 300.0 * hover.radius;
+  const double hub_height = distance / std::sqrt(2.0);  // 45 degrees below the disc
+  rotor.hub_position = {0.0, 0.0, hub_height};
+  std::vector<Vec3> observers;
+  for (double h = 0.0; h <= 5.0 + 1e-9; h += 0.25) observers.push_back({hub_height, 0.0, h});
+  const Case free = MakeCase({rotor}, observers);
+  Case ground = free;
+  ground.ground = Ground{0.0};
+  RunOptions options;
+  options.harmonics = 6;
+  options.threads = 1;
+  const RotorSpectra a = EvaluateFootprint(free, options).rotors[0];
+  const RotorSpectra b = EvaluateFootprint(ground, options).rotors[0];
+  const double bpf = hover.blades * hover.omega() / (2.0 * kPi);
+  int checked = 0;
+  double worst = 0.0;
+  for (std::size_t j = 0; j < observers.size(); ++j) {
+    const double hr = observers[j][2];
+    const double r1 = std::hypot(hub_height, hub_height - hr), r2 = std::hypot(hub_height, hub_height + hr);
+    // Angles from the thrust axis (+Z) of the two paths, both below the disc.
+    const double theta1 = kPi - std::atan2(hub_height, hub_height - hr);
+    const double theta2 = kPi - std::atan2(hub_height, hub_height + hr);
+    for (int k = 1; k <= options.harmonics; ++k) {
+      const double wavenumber = 2.0 * kPi * k * bpf / free.c0;
+      const double ratio = GutinPressure(hover, k, r2, theta2) / GutinPressure(hover, k, r1, theta1);
+      const double factor = std::abs(1.0 + ratio * std::polar(1.0, wavenumber * (r2 - r1)));
+      if (factor < 0.7) continue;  // near a null
+      const int jj = static_cast<int>(j);
+      const double change = b.SplDb(jj, k) - a.SplDb(jj, k);
+      EXPECT_NEAR(change, 20.0 * std::log10(factor), 0.05)
+          << "receiver at " << hr << " m, harmonic " << k << ": expected the two-path interference";
+      worst = std::max(worst, std::abs(change - 20.0 * std::log10(factor)));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 60) << "most (receiver, harmonic) pairs should be away from the nulls";
+  RecordProperty("worst_db", std::to_string(worst));
+  std::printf("two-path interference: worst %.4f dB over %d pairs\n", worst, checked);
+}
+
+}  // namespace
+}  // namespace heron::physics_test
