@@ -29,6 +29,8 @@ endif()
 find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(tomlplusplus 3 REQUIRED)  # Debian's libtomlplusplus-dev ships a CMake config
 find_package(CLI11 2 REQUIRED CONFIG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CERF REQUIRED IMPORTED_TARGET libcerf)  # Debian libcerf-dev: the Faddeeva function
 find_package(GDAL REQUIRED CONFIG)  # Debian libgdal-dev: GDAL::GDAL (heron export, CRS WKT)
 
 add_library(heron_warnings INTERFACE)
@@ -72,6 +74,7 @@ add_library(heron_core STATIC
   src/levels.cpp
   # propagation
   src/propagation.cpp
+  src/reflection.cpp
   # sinks
   src/output_file.cpp
   src/hdf5_handle.cpp
@@ -109,7 +112,7 @@ target_compile_features(heron_core PUBLIC cxx_std_20)
 # hdf5::hdf5 (Kitware issue 24206).
 target_link_libraries(heron_core
   PUBLIC Eigen3::Eigen TBB::tbb hdf5::hdf5 hdf5::hdf5_hl
-  PRIVATE heron_warnings tomlplusplus::tomlplusplus GDAL::GDAL)
+  PRIVATE heron_warnings tomlplusplus::tomlplusplus GDAL::GDAL PkgConfig::CERF)
 # Only version.cpp reads it, so a version bump recompiles one file.
 set_property(SOURCE src/version.cpp APPEND PROPERTY
              COMPILE_DEFINITIONS HERON_VERSION="${PROJECT_VERSION}")

@@ -132,7 +132,11 @@ std::string DescribePropagation(const Case& rotor_case, bool free_field) {
            FormatNumber(air.relative_humidity_pct) + " % relative humidity, " + FormatNumber(air.pressure_kpa) +
            " kPa)";
   }
-  text += rotor_case.ground ? ", rigid ground at Z = " + FormatNumber(rotor_case.ground->height) + " m" : ", no ground";
+  if (!rotor_case.ground) return text + ", no ground";
+  const Ground& g = *rotor_case.ground;
+  if (g.rigid()) return text + ", rigid ground at Z = " + FormatNumber(g.height) + " m";
+  text += ", impedance ground at Z = " + FormatNumber(g.height) + " m (Delany-Bazley, flow resistivity " +
+          FormatNumber(g.flow_resistivity_kpa_s_m2) + " kPa s/m^2; Chien-Soroka spherical-wave reflection)";
   return text;
 }
 

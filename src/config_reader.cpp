@@ -354,17 +354,25 @@ Case ConfigParser::Parse(const std::string& text) {
 }
 
 void ConfigParser::ReadGround(const toml::table& table, Case& rotor_case) {
-  CheckKeys(table, "ground", {"type", "height"});
+  CheckKeys(table, "ground", {"type", "height", "flow_resistivity"});
   const std::string type = ReadString(table, "ground", "type", false).value_or("none");
-  const double height = units_.Length(ReadNumber(table, "ground", "height", false, units_.metre_per_length == 1.0 ? "m" : "ft").value_or(0.0));
-  if (type == "rigid") {
-    rotor_case.ground = Ground{height};
+  const double height =
+      units_.Length(ReadNumber(table, "ground", "height", false, units_.metre_per_length == 1.0 ? "m" : "ft").value_or(0.0));
+  // kPa s/m^2 in either unit system, as footprint tools tabulate it.
+  const auto sigma = ReadNumber(table, "ground", "flow_resistivity", type == "impedance", "kPa s/m^2");
+  if (sigma && type != "impedance") {
+    errors_.Add(Where(*table.get("flow_resistivity")), "ground.flow_resistivity",
+                "type = \"impedance\" beside it", "type = \"" + type + "\"");
+  }
+  if (type == "rigid" || type == "impedance") {
+    if (type == "impedance" && sigma) {
+      RequireRange(*sigma > 0, table, "flow_resistivity", "ground", "a flow resistivity > 0 kPa s/m^2", *sigma);
+    }
+    rotor_case.ground = Ground{height, type == "impedance" && sigma && *sigma > 0 ? *sigma : 0.0};
     rotor_case.ground_origin = Where(table) + ": ground";
-  } else if (type == "impedance") {
-    errors_.Add(Where(*table.get("type")), "ground.type",
-                "\"none\" or \"rigid\" (an impedance ground is not supported yet)", "\"impedance\"");
   } else if (type != "none") {
-    errors_.Add(Where(*table.get("type")), "ground.type", "\"none\" or \"rigid\"", "\"" + type + "\"");
+    errors_.Add(Where(*table.get("type")), "ground.type", "\"none\", \"rigid\" or \"impedance\"",
+                "\"" + type + "\"");
   }
 }
 

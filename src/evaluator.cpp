@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <limits>
 
 #include "heron/error.hpp"
 #include "heron/levels.hpp"
+#include "heron/reflection.hpp"
 #include "heron/units.hpp"
 
 namespace heron {
@@ -183,11 +185,26 @@ ObserverOutcome EvaluateRotorAtObserver(const Case& rc, const PhaseOne& phase_on
     const HubRetardation image_hub = RetardHub(rotor, image, rc.c0);
     const double image_m0 = options.as_printed ? image_hub.mach_1969 : image_hub.mach;
     const double image_d = Distance(image, image_hub.retarded_hub);
+    const Ground& ground = *phase_one.ground;
+    // The image ray's incidence: cos(theta) = (h_s + h_r) / R2, h_s the
+    // height of the hub at emission, h_r the observer's, above the plane.
+    const double cos_theta = (image_hub.retarded_hub[2] - ground.height + x0[2] - ground.height) / image_d;
     for (int k = 0; k < K; ++k) {
       const double f = (k + 1) * spec.blade_passage_hz / (1.0 - image_m0);
-      const double q = Absorbed(phase_one.air, f, image_d);  // rigid: Q = 1
-      spec.p_cos_pa[j * K + k] += q * w.C[k];
-      spec.p_sin_pa[j * K + k] += q * w.S[k];
+      const double a = Absorbed(phase_one.air, f, image_d);
+      if (ground.rigid()) {  // Q = 1
+        spec.p_cos_pa[j * K + k] += a * w.C[k];
+        spec.p_sin_pa[j * K + k] += a * w.S[k];
+        continue;
+      }
+      // The harmonic's complex amplitude is C + iS in the e^{-i omega t}
+      // convention of the reflection coefficient, at the frequency the image
+      // point hears (the ground is at rest in the air).
+      const std::complex<double> q = SphericalReflectionCoefficient(
+          2.0 * kPi * f / rc.c0, image_d, cos_theta, DelanyBazleyAdmittance(f, ground.flow_resistivity_kpa_s_m2));
+      const std::complex<double> reflected = a * q * std::complex<double>(w.C[k], w.S[k]);
+      spec.p_cos_pa[j * K + k] += reflected.real();
+      spec.p_sin_pa[j * K + k] += reflected.imag();
     }
   }
   return out;

@@ -336,8 +336,10 @@ Hdf5Sink::Hdf5Sink(const std::string& path, const Case& rotor_case, const RunOpt
       s.DoubleAttribute(s.file, "air_pressure_kpa", {air.pressure_kpa});
     }
     if (!options.free_field && rotor_case.ground) {
-      s.StringAttribute(s.file, "ground", "rigid");
-      s.DoubleAttribute(s.file, "ground_height_m", {rotor_case.ground->height});
+      const Ground& g = *rotor_case.ground;
+      s.StringAttribute(s.file, "ground", g.rigid() ? "rigid" : "impedance");
+      s.DoubleAttribute(s.file, "ground_height_m", {g.height});
+      if (!g.rigid()) s.DoubleAttribute(s.file, "ground_flow_resistivity_kpa_s_m2", {g.flow_resistivity_kpa_s_m2});
     }
   }
 }

@@ -22,6 +22,7 @@ set(HERON_UNIT_TESTS
   unit/writers_test.cpp
   unit/spectrum_test.cpp
   unit/propagation_test.cpp
+  unit/reflection_test.cpp
 )
 # Physics checks against analytic results and published data (an explicit
 # list, no GLOB: a new test file is named here).

@@ -32,7 +32,7 @@ mkdir -p "$out/obj" "$out/artifacts"
 sanitize=(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 cxxflags=(-std=c++20 -O1 -g "${sanitize[@]}" -Iinclude $(pkg-config --cflags tomlplusplus gdal))
 # georeference: the TOML reader checks an EPSG code through GDAL/PROJ.
-sources=(error azimuth_series observers case georeference deck_reader config_reader toml_keys
+sources=(error azimuth_series observers case georeference propagation deck_reader config_reader toml_keys
          observer_set_reader)
 objects=()
 for s in "${sources[@]}"; do

@@ -10,10 +10,13 @@ struct Air {
   double pressure_kpa = 101.325;         // kPa
 };
 
-// A ground plane Z = height (fixed axes) that reflects the sound. Rigid:
-// reflection coefficient 1.
+// A ground plane Z = height (fixed axes) that reflects the sound: rigid
+// (reflection coefficient 1) or, with a flow resistivity, an impedance
+// ground (Delany-Bazley, Chien-Soroka: heron/reflection.hpp).
 struct Ground {
-  double height = 0.0;  // m
+  double height = 0.0;                   // m
+  double flow_resistivity_kpa_s_m2 = 0;  // 0: rigid
+  bool rigid() const { return flow_resistivity_kpa_s_m2 == 0; }
 };
 
 inline constexpr double kZeroCelsiusK = 273.15;

@@ -18,6 +18,8 @@
 
 #include <cmath>
 #include <complex>
+#include <utility>
+#include <vector>
 
 #include "heron/run.hpp"
 #include "test_cases.hpp"
@@ -27,21 +29,26 @@ namespace {
 
 const double kSixDb = 20.0 * std::log10(2.0);
 
+// Harmonics 1..6 of `rotor` at `observers`, free field and over `ground`.
+std::pair<RotorSpectra, RotorSpectra> FreeAndOverGround(const Rotor& rotor, const std::vector<Vec3>& observers,
+                                                        const Ground& ground) {
+  const Case free = MakeCase({rotor}, observers);
+  Case over = free;
+  over.ground = ground;
+  RunOptions options;
+  options.harmonics = 6;
+  options.threads = 1;
+  return {EvaluateFootprint(free, options).rotors[0], EvaluateFootprint(over, options).rotors[0]};
+}
+
 TEST(RigidGround, ObserverOnTheGroundHearsEveryHarmonicSixDecibelsLouder) {
   const HoverRotor hover;
   Rotor rotor = hover.Build();
   rotor.hub_position = {0.0, 0.0, 60.0};
   const std::vector<Vec3> observers = {{300.0, 0.0, 0.0}, {-150.0, 90.0, 0.0}, {40.0, -500.0, 0.0}};
-  const Case free = MakeCase({rotor}, observers);
-  Case ground = free;
-  ground.ground = Ground{0.0};
-  RunOptions options;
-  options.harmonics = 6;
-  options.threads = 1;
-  const RotorSpectra a = EvaluateFootprint(free, options).rotors[0];
-  const RotorSpectra b = EvaluateFootprint(ground, options).rotors[0];
+  const auto [a, b] = FreeAndOverGround(rotor, observers, Ground{0.0});
   for (std::size_t j = 0; j < observers.size(); ++j) {
-    for (int k = 1; k <= options.harmonics; ++k) {
+    for (int k = 1; k <= 6; ++k) {
       const int jj = static_cast<int>(j);
       EXPECT_NEAR(b.SplDb(jj, k) - a.SplDb(jj, k), kSixDb, 1e-9)
           << "observer " << j + 1 << ", harmonic " << k << ": on rigid ground the image is the observer";
@@ -57,14 +64,7 @@ TEST(RigidGround, FarFieldLevelsFollowTheTwoPathInterference) {
   rotor.hub_position = {0.0, 0.0, hub_height};
   std::vector<Vec3> observers;
   for (double h = 0.0; h <= 5.0 + 1e-9; h += 0.25) observers.push_back({hub_height, 0.0, h});
-  const Case free = MakeCase({rotor}, observers);
-  Case ground = free;
-  ground.ground = Ground{0.0};
-  RunOptions options;
-  options.harmonics = 6;
-  options.threads = 1;
-  const RotorSpectra a = EvaluateFootprint(free, options).rotors[0];
-  const RotorSpectra b = EvaluateFootprint(ground, options).rotors[0];
+  const auto [a, b] = FreeAndOverGround(rotor, observers, Ground{0.0});
   const double bpf = hover.blades * hover.omega() / (2.0 * kPi);
   int checked = 0;
   double worst = 0.0;
@@ -74,8 +74,8 @@ TEST(RigidGround, FarFieldLevelsFollowTheTwoPathInterference) {
     // Angles from the thrust axis (+Z) of the two paths, both below the disc.
     const double theta1 = kPi - std::atan2(hub_height, hub_height - hr);
     const double theta2 = kPi - std::atan2(hub_height, hub_height + hr);
-    for (int k = 1; k <= options.harmonics; ++k) {
-      const double wavenumber = 2.0 * kPi * k * bpf / free.c0;
+    for (int k = 1; k <= 6; ++k) {
+      const double wavenumber = 2.0 * kPi * k * bpf / 340.0;
       const double ratio = GutinPressure(hover, k, r2, theta2) / GutinPressure(hover, k, r1, theta1);
       const double factor = std::abs(1.0 + ratio * std::polar(1.0, wavenumber * (r2 - r1)));
       if (factor < 0.7) continue;  // near a null
@@ -90,6 +90,43 @@ TEST(RigidGround, FarFieldLevelsFollowTheTwoPathInterference) {
   EXPECT_GT(checked, 60) << "most (receiver, harmonic) pairs should be away from the nulls";
   RecordProperty("worst_db", std::to_string(worst));
   std::printf("two-path interference: worst %.4f dB over %d pairs\n", worst, checked);
+}
+
+TEST(ImpedanceGround, AVeryHardGroundIsWithinAHundredthOfADecibelOfRigid) {
+  // 1e6 kPa s/m^2 (ten times asphalt): Delany-Bazley's admittance is small,
+  // Q within 0.01 dB of 1 at every harmonic and receiver.
+  const HoverRotor hover;
+  Rotor rotor = hover.Build();
+  rotor.hub_position = {0.0, 0.0, 80.0};
+  const std::vector<Vec3> observers = {{200.0, 0.0, 1.2}, {-90.0, 300.0, 1.2}, {40.0, -50.0, 4.0}};
+  const RotorSpectra rigid = FreeAndOverGround(rotor, observers, Ground{0.0}).second;
+  const RotorSpectra hard = FreeAndOverGround(rotor, observers, Ground{0.0, 1e6}).second;
+  for (std::size_t j = 0; j < observers.size(); ++j) {
+    for (int k = 1; k <= 6; ++k) {
+      const int jj = static_cast<int>(j);
+      EXPECT_NEAR(hard.SplDb(jj, k), rigid.SplDb(jj, k), 0.01)
+          << "observer " << j + 1 << ", harmonic " << k << ": a very hard ground should reflect like a rigid one";
+    }
+  }
+}
+
+TEST(ImpedanceGround, GrassAbsorbsPartOfTheReflection) {
+  // An observer on grass (200 kPa s/m^2) at 1.2 m: the reflection is weaker
+  // than over rigid ground at the harmonics above the first interference
+  // null, so the summed level is not the rigid one (not vacuous), and never
+  // more than 6.02 dB over free field (|Q| <= 1 for passive ground, here).
+  const HoverRotor hover;
+  Rotor rotor = hover.Build();
+  rotor.hub_position = {0.0, 0.0, 80.0};
+  const std::vector<Vec3> observers = {{200.0, 0.0, 1.2}};
+  const auto [free, rigid] = FreeAndOverGround(rotor, observers, Ground{0.0});
+  const RotorSpectra grass = FreeAndOverGround(rotor, observers, Ground{0.0, 200.0}).second;
+  double largest_difference = 0.0;
+  for (int k = 1; k <= 6; ++k) {
+    EXPECT_LE(grass.SplDb(0, k) - free.SplDb(0, k), kSixDb + 1e-9) << "harmonic " << k;
+    largest_difference = std::max(largest_difference, std::abs(grass.SplDb(0, k) - rigid.SplDb(0, k)));
+  }
+  EXPECT_GT(largest_difference, 0.05) << "grass should differ from rigid ground somewhere";
 }
 
 }  // namespace

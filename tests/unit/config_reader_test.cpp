@@ -436,13 +436,23 @@ TEST(ConfigReader, RigidGroundIsReadInCaseUnits) {
   ASSERT_TRUE(c.ground.has_value()) << "type = \"rigid\" expected a ground plane";
   EXPECT_DOUBLE_EQ(c.ground->height, -10.0 * kMetrePerFoot);
   EXPECT_FALSE(ParseConfig(kSmall + "[ground]\ntype = \"none\"\n", "case.toml").ground.has_value());
+  const Case grass =
+      ParseConfig(kSmall + "[ground]\ntype = \"impedance\"\nflow_resistivity = 200.0\n", "case.toml");
+  ASSERT_TRUE(grass.ground.has_value());
+  EXPECT_DOUBLE_EQ(grass.ground->flow_resistivity_kpa_s_m2, 200.0) << "kPa s/m^2 in either unit system";
 }
 
 TEST(ConfigReader, RejectsObserversBelowTheGroundAndUnknownGrounds) {
   EXPECT_REJECTED(kSmall + "[ground]\ntype = \"rigid\"\nheight = 1.0\n",
                   "observer 1: expected an observer on or above the ground plane Z = 0.3048 m, found Z = 0 m");
-  EXPECT_REJECTED(kSmall + "[ground]\ntype = \"gravel\"\n", "ground.type: expected \"none\" or \"rigid\", found \"gravel\"");
-  EXPECT_REJECTED(kSmall + "[ground]\ntype = \"impedance\"\n", "an impedance ground is not supported yet");
+  EXPECT_REJECTED(kSmall + "[ground]\ntype = \"gravel\"\n",
+                  "ground.type: expected \"none\", \"rigid\" or \"impedance\", found \"gravel\"");
+  EXPECT_REJECTED(kSmall + "[ground]\ntype = \"impedance\"\n",
+                  "ground.flow_resistivity: expected a number (kPa s/m^2), found no such key");
+  EXPECT_REJECTED(kSmall + "[ground]\ntype = \"impedance\"\nflow_resistivity = 0.0\n",
+                  "ground.flow_resistivity: expected a flow resistivity > 0 kPa s/m^2, found 0");
+  EXPECT_REJECTED(kSmall + "[ground]\ntype = \"rigid\"\nflow_resistivity = 200.0\n",
+                  "ground.flow_resistivity: expected type = \"impedance\" beside it");
 }
 
 }  // namespace
