@@ -101,6 +101,20 @@ void Validate(const Case& rotor_case) {
     for (int i = 0; i < 3; ++i)
       CheckFinite(errors, observer.origin, std::string("observer ") + "XYZ"[i] + "0",
                   observer.position[i]);
+  // The observers move with the hub; over a ground plane that holds only in
+  // level flight (a climbing observer's mirror image would move the other
+  // way, which the kernels do not model).
+  if (rotor_case.ground) {
+    for (std::size_t h = 0; h < rotor_case.rotors.size(); ++h) {
+      const double vz = rotor_case.rotors[h].hub_velocity[2];
+      if (vz != 0.0) {
+        errors.Add(rotor_case.ground_origin.empty() ? file : rotor_case.ground_origin,
+                   "ground reflection, rotor " + std::to_string(h + 1),
+                   "level flight (hub_velocity Z = 0: the observers move with the hub)",
+                   "a vertical hub velocity of " + Number(vz) + " m/s");
+      }
+    }
+  }
   errors.ThrowIfAny();
 }
 

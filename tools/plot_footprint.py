@@ -160,6 +160,8 @@ def plot(args):
         hub = vector_attribute(group, "hub_ground_m", 2)
         direction = vector_attribute(group, "flight_direction", 2)
         title = text(f.attrs["title"]) if "title" in f.attrs else os.path.basename(args.file)
+        # Absent: free field, no absorption (docs/OUTPUT-FORMAT.md).
+        propagation = text(f.attrs["propagation"]) if "propagation" in f.attrs else "free field, no absorption"
         height = float(np.asarray(group.attrs["height_m"]).reshape(-1)[0]) \
             if "height_m" in group.attrs else None
 
@@ -210,6 +212,7 @@ def plot(args):
     if height is not None:
         subtitle += ", Z = %g m" % height
     ax.set_title("%s\n%s" % (title, subtitle), fontsize=10)
+    fig.text(0.5, 0.02, "propagation: " + propagation, ha="center", fontsize=7, wrap=True)
     fig.tight_layout()
     # Written beside the target and renamed: no half-written picture.
     fmt = os.path.splitext(args.output)[1].lstrip(".").lower() or "png"

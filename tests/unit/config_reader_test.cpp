@@ -445,6 +445,11 @@ TEST(ConfigReader, RigidGroundIsReadInCaseUnits) {
 TEST(ConfigReader, RejectsObserversBelowTheGroundAndUnknownGrounds) {
   EXPECT_REJECTED(kSmall + "[ground]\ntype = \"rigid\"\nheight = 1.0\n",
                   "observer 1: expected an observer on or above the ground plane Z = 0.3048 m, found Z = 0 m");
+  EXPECT_REJECTED(Replace(kSmall, "hub_position = [0.0, 0.0, 200.0]",
+                          "hub_position = [0.0, 0.0, 200.0]\nhub_velocity = [60.0, 0.0, 5.0]") +
+                      "[ground]\ntype = \"rigid\"\nheight = -1.0\n",
+                  "ground reflection, rotor 1: expected level flight (hub_velocity Z = 0: the observers move "
+                  "with the hub), found a vertical hub velocity of 1.524 m/s");
   EXPECT_REJECTED(kSmall + "[ground]\ntype = \"gravel\"\n",
                   "ground.type: expected \"none\", \"rigid\" or \"impedance\", found \"gravel\"");
   EXPECT_REJECTED(kSmall + "[ground]\ntype = \"impedance\"\n",
