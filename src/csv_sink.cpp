@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include <tbb/task_arena.h>
+
 #include "csv_file.hpp"
 #include "heron/sinks.hpp"
 #include "parallel_for.hpp"
@@ -18,6 +20,12 @@ namespace heron {
 namespace {
 
 constexpr std::size_t kObserversPerPiece = 256;  // per formatting task
+constexpr std::size_t kSlotsPerThread = 2;        // pieces in flight per thread
+
+// A row after its rotor label: two whole numbers of at most 20 digits, seven
+// numbers of at most 24 characters (std::to_chars' shortest form of a
+// double, "-2.2250738585072014e-308" the longest), nine commas, a newline.
+constexpr std::size_t kLongestRowBody = 2 * 20 + 7 * 24 + 9 + 1;
 
 constexpr const char* kHeader =
     "rotor,observer,x_m,y_m,z_m,harmonic,frequency_hz,p_cos_pa,p_sin_pa,spl_db\n";
@@ -107,7 +115,7 @@ void CheckFinite(std::size_t J, std::size_t first, const RotorSpectra& s, const 
 
 struct CsvSink::State {
   CsvFile csv;
-  std::vector<std::string> texts;  // a block's rows, piece by piece, kept from block to block
+  std::vector<std::string> slots;  // pieces of rows in flight (ParallelInOrder), kept from block to block
   explicit State(const std::string& target) : csv(target, kHeader) {}
 };
 
@@ -123,24 +131,30 @@ void CsvSink::WriteBlock(const BlockView& block) {
   for (std::size_t i = 0; i < rotors; ++i) CheckFinite(J, block.run_first, f.rotors[i], block.levels.sources[i], csv);
   for (std::size_t i = 0; i < f.groups.size(); ++i)
     CheckFinite(J, block.run_first, f.groups[i], block.levels.sources[rotors + i], csv);
-  // Formatted in parallel, a few hundred observers per task into its own
-  // text, then written in order: the bytes do not depend on the thread count.
+  // Formatted in parallel, a few hundred observers per piece, each into a
+  // reused buffer, and written in order while the next pieces are
+  // formatted: the bytes do not depend on the thread count.
   std::vector<const RotorSpectra*> spectra;
   for (const RotorSpectra& r : f.rotors) spectra.push_back(&r);
   for (const RotorSpectra& g : f.groups) spectra.push_back(&g);
   const std::size_t pieces = (J + kObserversPerPiece - 1) / kObserversPerPiece;
-  std::vector<std::string>& texts = state_->texts;
-  texts.resize(spectra.size() * pieces);
-  ParallelFor(texts.size(), 1, [&](const IndexRange& range) {
-    for (std::size_t t = range.begin(); t != range.end(); ++t) {
-      const std::size_t source = t / pieces, begin = (t % pieces) * kObserversPerPiece;
-      std::string& out = texts[t];
-      out.clear();
-      FormatSpectra(out, block.positions, block.run_first, begin, std::min(J, begin + kObserversPerPiece),
-                    *spectra[source], block.levels.sources[source]);
-    }
-  });
-  for (const std::string& text : texts) csv.Write(text);
+  std::vector<std::string>& slots = state_->slots;
+  slots.resize(kSlotsPerThread * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
+  ParallelInOrder(
+      spectra.size() * pieces, slots.size(),
+      [&](std::size_t t, std::size_t slot) {
+        const std::size_t source = t / pieces, begin = (t % pieces) * kObserversPerPiece;
+        const std::size_t end = std::min(J, begin + kObserversPerPiece);
+        std::string& out = slots[slot];
+        out.clear();
+        // Room for the longest rows up front, so the text is never moved
+        // while it grows (the pages not written are never touched).
+        out.reserve((end - begin) * static_cast<std::size_t>(spectra[source]->num_harmonics) *
+                    (spectra[source]->label.size() + kLongestRowBody));
+        FormatSpectra(out, block.positions, block.run_first, begin, end, *spectra[source],
+                      block.levels.sources[source]);
+      },
+      [&](std::size_t, std::size_t slot) { csv.Write(slots[slot]); });
 }
 
 void CsvSink::Finish(const ConvergenceSummary& /*convergence*/) { state_->csv.Commit(); }

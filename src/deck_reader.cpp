@@ -15,10 +15,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <memory>
 #include <string_view>
+
+#include <sys/stat.h>
 
 #include "heron/error.hpp"
 #include "heron/legacy_units.hpp"
@@ -150,14 +152,16 @@ struct Field {
 
 class DeckParser {
  public:
-  DeckParser(const std::string& text, const std::string& file_name) : file_(file_name) {
+  // `text` outlives the parser: the lines are views into it.
+  DeckParser(std::string_view text, const std::string& file_name) : file_(file_name) {
+    lines_.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
     std::size_t begin = 0;
     while (begin < text.size()) {
       std::size_t end = text.find('\n', begin);
-      if (end == std::string::npos) end = text.size();
-      std::string line = text.substr(begin, end - begin);
-      if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF files
-      lines_.push_back(std::move(line));
+      if (end == std::string_view::npos) end = text.size();
+      std::string_view line = text.substr(begin, end - begin);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF files
+      lines_.push_back(line);
       begin = end + 1;
     }
   }
@@ -225,7 +229,7 @@ class DeckParser {
   DeckRotorCards ReadRotor(int h, int H);
 
   std::string file_;
-  std::vector<std::string> lines_;
+  std::vector<std::string_view> lines_;
   std::size_t next_ = 0;  // index into lines_ of the next card
   ErrorList errors_;      // value errors that do not stop the parse
 };
@@ -235,7 +239,7 @@ Card DeckParser::NextCardDescribed(const std::string& label, const Holds& holds)
   const int line = static_cast<int>(next_) + 1;
   if (next_ >= lines_.size())
     Fail(Where(line), label + " (" + holds() + ")", "a card", "end of file");
-  Card card{line, lines_[next_++]};
+  Card card{line, std::string(lines_[next_++])};
   if (static_cast<int>(card.text.size()) > kCardColumns) {
     const std::string beyond = TrimRight(std::string_view(card.text).substr(kCardColumns));
     if (!beyond.empty())
@@ -477,6 +481,7 @@ DeckCards DeckParser::Parse() {
   for (int h = 1; h <= cards.H; ++h) cards.rotors.push_back(ReadRotor(h, cards.H));
 
   const std::string card11 = "card 11";
+  cards.observers.reserve(static_cast<std::size_t>(cards.J));
   for (int j = 1; j <= cards.J; ++j) {
     const Card card = NextCardDescribed(card11, [&] {
       return "observer " + std::to_string(j) + " of " + std::to_string(cards.J) + ": X0 Y0 Z0";
@@ -571,6 +576,7 @@ Case ToCase(const DeckCards& cards) {
     rotor_case.rotors.push_back(std::move(rotor));
   }
 
+  rotor_case.observers.reserve(cards.observers.size());
   for (const auto& in : cards.observers) {
     Observer observer;
     observer.origin = cards.file_name + ":" + std::to_string(in.line);
@@ -585,12 +591,19 @@ Case ToCase(const DeckCards& cards) {
 }
 
 std::string ReadInputFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read: " + std::strerror(errno));
-  return text.str();
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) throw InputError(path + ": cannot open: " + std::strerror(errno));
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> closer(f, std::fclose);
+  // A regular file is read in one piece into a text of its size, then to
+  // its end in pieces (all of a pipe's or a device's text).
+  std::string text;
+  struct stat st {};
+  if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode)) text.resize(static_cast<std::size_t>(st.st_size));
+  text.resize(std::fread(text.data(), 1, text.size(), f));
+  char piece[1 << 16];
+  for (std::size_t got; (got = std::fread(piece, 1, sizeof piece, f)) > 0;) text.append(piece, got);
+  if (std::ferror(f)) throw InputError(path + ": cannot read: " + std::strerror(errno));
+  return text;
 }
 
 Case ReadDeck(const std::string& path) {

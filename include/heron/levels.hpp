@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "heron/results.hpp"
+#include "heron/unzeroed_vector.hpp"
 
 namespace heron {
 
@@ -29,21 +30,22 @@ double AWeightedLevelDb(std::span<const double> spl_db, std::span<const double> 
 // The levels of one source (a rotor, or a coherent group) at a block of
 // observers. A harmonic of exactly zero amplitude has no level: -infinity
 // here (writers mark it as missing), and it is left out of the sums; an
-// observer with no level at all has -infinity overall levels.
+// observer with no level at all has -infinity overall levels. ComputeLevels
+// writes every element of the arrays (sized without zeroing).
 struct SourceLevels {
   int num_harmonics = 0;
-  bool independent = true;         // not a member of a coherent group: counted in the totals
-  std::vector<double> spl_db;      // [j * num_harmonics + (k - 1)], dB re 20 uPa, rms
-  std::vector<double> oaspl_db;    // per observer, dB
-  std::vector<double> dba_db;      // per observer, dB(A)
+  bool independent = true;           // not a member of a coherent group: counted in the totals
+  UnzeroedVector<double> spl_db;     // [j * num_harmonics + (k - 1)], dB re 20 uPa, rms
+  UnzeroedVector<double> oaspl_db;   // per observer, dB
+  UnzeroedVector<double> dba_db;     // per observer, dB(A)
 };
 
 struct BlockLevels {
   std::vector<SourceLevels> sources;  // the block's rotors, then its groups
   // All rotors: the independent sources (groups, and rotors in no group)
   // added by energy; -infinity where no source has a level.
-  std::vector<double> total_oaspl_db;
-  std::vector<double> total_dba_db;
+  UnzeroedVector<double> total_oaspl_db;
+  UnzeroedVector<double> total_dba_db;
 };
 
 BlockLevels ComputeLevels(const Footprint& block);

@@ -4,11 +4,15 @@
 // harmonics and frequencies. Tolerance: none (exact equality of doubles).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
+#include <tbb/task_arena.h>
+
 #include "heron/deck_reader.hpp"
 #include "heron/run.hpp"
+#include "parallel_for.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {
@@ -69,6 +73,33 @@ TEST(ThreadCount, ThicknessTermIndependentOfThreadCount) {
     ExpectBitwiseEqual(one.rotors[0].p_cos_pa, many.rotors[0].p_cos_pa, "C_k (thickness)", threads, options.mode);
     ExpectBitwiseEqual(one.rotors[0].p_sin_pa, many.rotors[0].p_sin_pa, "S_k (thickness)", threads, options.mode);
   }
+}
+
+// ParallelInOrder, the CSV sink's formatting in parallel and writing in
+// order: every piece is consumed once, in order, and finds in its slot what
+// its own produce left there, though later pieces are being produced into
+// the other slots meanwhile (more threads than slots, pieces of unequal cost).
+TEST(ThreadCount, PiecesAreConsumedInOrderFromTheirOwnSlots) {
+  constexpr std::size_t kPieces = 3000, kSlots = 3;
+  std::vector<std::vector<std::size_t>> slots(kSlots);
+  std::vector<std::size_t> order;
+  std::size_t wrong = 0;
+  tbb::task_arena arena(4);
+  arena.execute([&] {
+    ParallelInOrder(
+        kPieces, kSlots,
+        [&](std::size_t i, std::size_t slot) { slots[slot].assign(10 + (i * 7919) % 400, i); },
+        [&](std::size_t i, std::size_t slot) {
+          order.push_back(i);
+          const std::vector<std::size_t>& text = slots[slot];
+          if (text.size() != 10 + (i * 7919) % 400 ||
+              std::count(text.begin(), text.end(), i) != static_cast<std::ptrdiff_t>(text.size()))
+            ++wrong;
+        });
+  });
+  ASSERT_EQ(order.size(), kPieces) << "every piece consumed once";
+  for (std::size_t i = 0; i < kPieces; ++i) ASSERT_EQ(order[i], i) << "pieces are consumed in order";
+  EXPECT_EQ(wrong, 0u) << "a piece's slot held another piece's text when it was consumed";
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, ThreadCount, ::testing::Values(Mode::kExact, Mode::kHeron1),
