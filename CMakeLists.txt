@@ -26,7 +26,30 @@ if(HERON_MPI)
   find_program(HERON_H5PCC NAMES h5pcc.openmpi h5pcc REQUIRED)
   set(HDF5_C_COMPILER_EXECUTABLE ${HERON_H5PCC} CACHE FILEPATH "HDF5 C wrapper (parallel)" FORCE)
 endif()
+# The serial HDF5 is linked statically (Debian's libhdf5-dev ships
+# libhdf5.a): its shared library's dependency tree (libcurl, TLS, Kerberos,
+# LDAP: some 40 libraries for HDF5's remote-file drivers, which heron never
+# uses) cost every process, a CSV-only run included, about 500 page faults
+# and 9 ms of loading. The parallel HDF5 of HERON_MPI stays shared.
+if(NOT HERON_MPI)
+  set(HDF5_USE_STATIC_LIBRARIES ON)
+endif()
 find_package(HDF5 REQUIRED COMPONENTS C HL)
+add_library(heron_hdf5 INTERFACE)
+if(HERON_MPI)
+  # hdf5::hdf5_hl is linked explicitly: FindHDF5 does not make it pull in
+  # hdf5::hdf5 (Kitware issue 24206).
+  target_link_libraries(heron_hdf5 INTERFACE hdf5::hdf5 hdf5::hdf5_hl)
+else()
+  # The archives before what they call (the high-level library before the
+  # library, both before libsz and zlib), and --as-needed, so the libraries
+  # h5cc names for the drivers heron does not use (libcurl, libcrypto) are
+  # not loaded.
+  target_include_directories(heron_hdf5 INTERFACE ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(heron_hdf5 INTERFACE ${HDF5_DEFINITIONS})
+  target_link_options(heron_hdf5 INTERFACE LINKER:--as-needed)
+  target_link_libraries(heron_hdf5 INTERFACE ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
+endif()
 find_package(tomlplusplus 3 REQUIRED)  # Debian's libtomlplusplus-dev ships a CMake config
 find_package(CLI11 2 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
@@ -144,10 +167,8 @@ if(HERON_MPI)
 endif()
 target_include_directories(heron_core PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(heron_core PUBLIC cxx_std_20)
-# hdf5::hdf5_hl is linked explicitly: FindHDF5 does not make it pull in
-# hdf5::hdf5 (Kitware issue 24206).
 target_link_libraries(heron_core
-  PUBLIC Eigen3::Eigen TBB::tbb hdf5::hdf5 hdf5::hdf5_hl
+  PUBLIC Eigen3::Eigen TBB::tbb heron_hdf5
   PRIVATE heron_warnings tomlplusplus::tomlplusplus PkgConfig::CERF PkgConfig::DEFLATE PkgConfig::SNDFILE ${CMAKE_DL_LIBS})
 # Whatever links the core can need the GIS module at run time.
 add_dependencies(heron_core heron_gis)
