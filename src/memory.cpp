@@ -1,5 +1,7 @@
 #include "heron/memory.hpp"
 
+#include <cstdlib>  // defines __GLIBC__ on glibc systems, before it is tested
+
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif

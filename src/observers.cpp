@@ -68,7 +68,7 @@ std::size_t BlockStep(const ObserverSet& set) {
   std::size_t rows = std::max<std::size_t>(1, kBlockObservers / row);
   if (shape.grid && rows >= kGridChunkRows) {
     rows -= rows % kGridChunkRows;
-  } else if (shape.grid && kGridChunkRows * row <= 4 * kBlockObservers) {
+  } else if (shape.grid && kGridChunkRows * row <= kGridBandObservers) {
     rows = kGridChunkRows;
   }
   return rows * row;

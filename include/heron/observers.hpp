@@ -72,9 +72,13 @@ SetShape Shape(const ObserverSet& set);
 // most kBlockObservers observers, so memory stays bounded. The values do not
 // depend on the blocking. A grid block also holds whole bands of
 // kGridChunkRows rows (the HDF5 file's chunk height) where that keeps it
-// within 4 kBlockObservers, so that every chunk is complete in one block and
-// is compressed and written once.
-constexpr std::size_t kBlockObservers = 1 << 15;
+// within kGridBandObservers, so that every chunk is complete in one block and
+// is compressed and written once. Smaller blocks touch fewer new pages
+// before the first is written, and leave less of the writing after the last
+// evaluation (with two threads the writing of a block overlaps the
+// evaluation of the next): BENCHMARKS.md.
+constexpr std::size_t kBlockObservers = 1 << 14;
+constexpr std::size_t kGridBandObservers = 1 << 17;
 constexpr std::size_t kGridChunkRows = 64;
 std::size_t BlockStep(const ObserverSet& set);
 

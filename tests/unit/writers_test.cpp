@@ -16,6 +16,11 @@
 #include <string>
 #include <vector>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+#include "heron/memory.hpp"
 #include "heron/run.hpp"
 #include "heron/case.hpp"
 
@@ -343,6 +348,25 @@ TEST_F(WritersTest, ReportShowsVersionCaseAndTables) {
   WriteReport(s.rotor_case, s.footprint, printed);
   EXPECT_NE(printed.str().find("AS PRINTED"), std::string::npos);
 }
+
+#if defined(__GLIBC__)
+// A streamed run's blocks reuse the pages of the block before them
+// (heron/memory.hpp): after RetainFreedMemory a block-sized array comes from
+// the heap, which keeps freed pages, not from a mapping of its own that free
+// would give back to the system (glibc maps anything above 128 KiB by
+// default).
+TEST(Memory, BlockSizedArraysComeFromTheRetainedHeap) {
+  heron::RetainFreedMemory();
+  const std::size_t before = mallinfo2().hblks;
+  void* block = std::malloc(8 << 20);
+  ASSERT_NE(block, nullptr);
+  const std::size_t mapped = mallinfo2().hblks - before;
+  std::free(block);
+  EXPECT_EQ(mapped, 0u) << "an 8 MiB array was mapped on its own: RetainFreedMemory did not raise "
+                           "glibc's mmap threshold, so every block would touch new pages";
+}
+#endif
+
 
 }  // namespace
 }  // namespace heron
