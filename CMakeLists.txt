@@ -55,7 +55,7 @@ find_package(CLI11 2 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CERF REQUIRED IMPORTED_TARGET libcerf)  # Debian libcerf-dev: the Faddeeva function
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # Debian libdeflate-dev: HDF5 chunks' zlib streams
-pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)  # Debian libsndfile1-dev: heron run --wav
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)  # Debian libsndfile1-dev: heron run --wav (header; the library is loaded by the first WAV)
 find_package(GDAL REQUIRED CONFIG)  # Debian libgdal-dev: GDAL::GDAL (heron export, CRS WKT; the GIS module)
 find_package(netCDF REQUIRED CONFIG)  # Debian libnetcdf-dev: netCDF::netcdf (heron export --aam-sphere; the GIS module)
 include(GNUInstallDirs)
@@ -169,7 +169,9 @@ target_include_directories(heron_core PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVA
 target_compile_features(heron_core PUBLIC cxx_std_20)
 target_link_libraries(heron_core
   PUBLIC Eigen3::Eigen TBB::tbb heron_hdf5
-  PRIVATE heron_warnings tomlplusplus::tomlplusplus PkgConfig::CERF PkgConfig::DEFLATE PkgConfig::SNDFILE ${CMAKE_DL_LIBS})
+  PRIVATE heron_warnings tomlplusplus::tomlplusplus PkgConfig::CERF PkgConfig::DEFLATE ${CMAKE_DL_LIBS})
+# <sndfile.h> only: wav_writer.cpp loads libsndfile itself when a WAV is written.
+target_include_directories(heron_core PRIVATE ${SNDFILE_INCLUDE_DIRS})
 # Whatever links the core can need the GIS module at run time.
 add_dependencies(heron_core heron_gis)
 # Only version.cpp reads it, so a version bump recompiles one file.

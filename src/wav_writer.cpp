@@ -1,6 +1,10 @@
 // The WAV of a flyover's sound at one observer (heron/flyover_sound.hpp),
 // through libsndfile, written beside the target and renamed on Finish.
+// libsndfile is loaded by the first WAV written (dlopen), not by every run:
+// it and its codecs (FLAC, Vorbis, Opus, MPEG) are seven more libraries to
+// map at start-up, 1.3 ms and about 90 page faults (BENCHMARKS.md).
 
+#include <dlfcn.h>
 #include <sndfile.h>
 
 #include <cmath>
@@ -18,6 +22,45 @@ namespace {
 
 [[noreturn]] void Fail(const std::string& path, const std::string& reason) {
   throw std::runtime_error("cannot write " + path + ": " + reason);
+}
+
+// The libsndfile functions the writer calls, from the shared library of
+// Debian's libsndfile1 (the ABI of <sndfile.h>, soname 1).
+struct Sndfile {
+  decltype(&sf_open) open = nullptr;
+  decltype(&sf_strerror) strerror = nullptr;
+  decltype(&sf_command) command = nullptr;
+  decltype(&sf_set_string) set_string = nullptr;
+  decltype(&sf_write_float) write_float = nullptr;
+  decltype(&sf_close) close = nullptr;
+  std::string problem;  // why it could not be loaded; empty once loaded
+};
+
+template <class F>
+void Bind(void* library, const char* name, F& f, std::string& problem) {
+  f = reinterpret_cast<F>(dlsym(library, name));
+  if (f == nullptr && problem.empty()) problem = std::string("libsndfile.so.1 has no ") + name;
+}
+
+// Loaded once per process (thread-safe static); never unloaded.
+const Sndfile& LoadSndfile() {
+  static const Sndfile api = [] {
+    Sndfile a;
+    void* library = dlopen("libsndfile.so.1", RTLD_NOW | RTLD_LOCAL);
+    if (library == nullptr) {
+      const char* why = dlerror();
+      a.problem = std::string("cannot load libsndfile (Debian: libsndfile1): ") + (why != nullptr ? why : "dlopen failed");
+      return a;
+    }
+    Bind(library, "sf_open", a.open, a.problem);
+    Bind(library, "sf_strerror", a.strerror, a.problem);
+    Bind(library, "sf_command", a.command, a.problem);
+    Bind(library, "sf_set_string", a.set_string, a.problem);
+    Bind(library, "sf_write_float", a.write_float, a.problem);
+    Bind(library, "sf_close", a.close, a.problem);
+    return a;
+  }();
+  return api;
 }
 
 }  // namespace
@@ -46,12 +89,14 @@ void FlyoverWavSink::Write(const ObserverHistory& history) {
   std::vector<float> samples(sound.pressure_pa.size());
   for (std::size_t n = 0; n < samples.size(); ++n) samples[n] = static_cast<float>(sound.pressure_pa[n] / calibration);
 
+  const Sndfile& sf = LoadSndfile();
+  if (!sf.problem.empty()) Fail(s.path, sf.problem);
   SF_INFO info{};
   info.samplerate = static_cast<int>(kWavSampleRateHz);
   info.channels = 1;
   info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT;
-  SNDFILE* f = sf_open(s.out.temp_path().c_str(), SFM_WRITE, &info);
-  if (f == nullptr) Fail(s.path, sf_strerror(nullptr));
+  SNDFILE* f = sf.open(s.out.temp_path().c_str(), SFM_WRITE, &info);
+  if (f == nullptr) Fail(s.path, sf.strerror(nullptr));
   const Vec3& x = history.position;
   const std::string comment =
       "heron flyover sound; observer=" + std::to_string(history.observer) + "; x_m=" + FormatNumber(x[0]) +
@@ -60,12 +105,12 @@ void FlyoverWavSink::Write(const ObserverHistory& history) {
       "; sel_a_db=" + FormatNumber(history.exposure.sel_a_db) + "; lasmax_db=" + FormatNumber(history.exposure.lasmax_db);
   // No PEAK chunk (it holds the time of writing: the file would differ from
   // run to run); string chunks go before the data in a WAV: set them first.
-  sf_command(f, SFC_SET_ADD_PEAK_CHUNK, nullptr, SF_FALSE);
-  const bool tagged = sf_set_string(f, SF_STR_COMMENT, comment.c_str()) == 0 &&
-                      sf_set_string(f, SF_STR_SOFTWARE, (std::string("heron ") + ProgramVersion()).c_str()) == 0;
-  const sf_count_t wrote = tagged ? sf_write_float(f, samples.data(), static_cast<sf_count_t>(samples.size())) : 0;
-  const std::string error = sf_strerror(f);
-  const int closed = sf_close(f);
+  sf.command(f, SFC_SET_ADD_PEAK_CHUNK, nullptr, SF_FALSE);
+  const bool tagged = sf.set_string(f, SF_STR_COMMENT, comment.c_str()) == 0 &&
+                      sf.set_string(f, SF_STR_SOFTWARE, (std::string("heron ") + ProgramVersion()).c_str()) == 0;
+  const sf_count_t wrote = tagged ? sf.write_float(f, samples.data(), static_cast<sf_count_t>(samples.size())) : 0;
+  const std::string error = sf.strerror(f);
+  const int closed = sf.close(f);
   if (!tagged || wrote != static_cast<sf_count_t>(samples.size()) || closed != 0) Fail(s.path, error);
 
   char line[512];
