@@ -19,7 +19,7 @@
 namespace heron {
 namespace {
 
-constexpr std::size_t kObserversPerPiece = 256;  // per formatting task
+constexpr std::size_t kRowsPerPiece = 2560;  // per formatting task (256 observers of 10 harmonics)
 constexpr std::size_t kSlotsPerThread = 2;        // pieces in flight per thread
 
 // A row after its rotor label: two whole numbers of at most 20 digits, seven
@@ -137,14 +137,17 @@ void CsvSink::WriteBlock(const BlockView& block) {
   std::vector<const RotorSpectra*> spectra;
   for (const RotorSpectra& r : f.rotors) spectra.push_back(&r);
   for (const RotorSpectra& g : f.groups) spectra.push_back(&g);
-  const std::size_t pieces = (J + kObserversPerPiece - 1) / kObserversPerPiece;
+  std::size_t most_harmonics = 1;
+  for (const RotorSpectra* r : spectra) most_harmonics = std::max(most_harmonics, static_cast<std::size_t>(r->num_harmonics));
+  const std::size_t per_piece = std::max<std::size_t>(1, kRowsPerPiece / most_harmonics);  // observers
+  const std::size_t pieces = (J + per_piece - 1) / per_piece;
   std::vector<std::string>& slots = state_->slots;
   slots.resize(kSlotsPerThread * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
   ParallelInOrder(
       spectra.size() * pieces, slots.size(),
       [&](std::size_t t, std::size_t slot) {
-        const std::size_t source = t / pieces, begin = (t % pieces) * kObserversPerPiece;
-        const std::size_t end = std::min(J, begin + kObserversPerPiece);
+        const std::size_t source = t / pieces, begin = (t % pieces) * per_piece;
+        const std::size_t end = std::min(J, begin + per_piece);
         std::string& out = slots[slot];
         out.clear();
         // Room for the longest rows up front, so the text is never moved
