@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include "csv_file.hpp"
@@ -20,7 +21,11 @@ namespace heron {
 namespace {
 
 constexpr std::size_t kRowsPerPiece = 2560;  // per formatting task (256 observers of 10 harmonics)
-constexpr std::size_t kSlotsPerThread = 2;        // pieces in flight per thread
+// Pieces per round of ParallelInOrder on more than one thread, per thread
+// (the 9,999-observer deck on two threads: rounds of 4 pieces ran as fast
+// as a pipeline, of 2 and of 8 5-10 % slower); one thread formats and
+// writes one piece at a time.
+constexpr std::size_t kPiecesPerRoundPerThread = 2;
 
 // A row after its rotor label: two whole numbers of at most 20 digits, seven
 // numbers of at most 24 characters (std::to_chars' shortest form of a
@@ -132,7 +137,7 @@ void CsvSink::WriteBlock(const BlockView& block) {
   for (std::size_t i = 0; i < f.groups.size(); ++i)
     CheckFinite(J, block.run_first, f.groups[i], block.levels.sources[rotors + i], csv);
   // Formatted in parallel, a few hundred observers per piece, each into a
-  // reused buffer, and written in order while the next pieces are
+  // reused buffer, and written in order while the next round of pieces is
   // formatted: the bytes do not depend on the thread count.
   std::vector<const RotorSpectra*> spectra;
   for (const RotorSpectra& r : f.rotors) spectra.push_back(&r);
@@ -142,7 +147,10 @@ void CsvSink::WriteBlock(const BlockView& block) {
   const std::size_t per_piece = std::max<std::size_t>(1, kRowsPerPiece / most_harmonics);  // observers
   const std::size_t pieces = (J + per_piece - 1) / per_piece;
   std::vector<std::string>& slots = state_->slots;
-  slots.resize(kSlotsPerThread * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
+  const std::size_t threads = static_cast<std::size_t>(
+      std::min<std::size_t>(tbb::this_task_arena::max_concurrency(),
+                            tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+  slots.resize(2 * (threads > 1 ? kPiecesPerRoundPerThread * threads : 1));
   ParallelInOrder(
       spectra.size() * pieces, slots.size(),
       [&](std::size_t t, std::size_t slot) {

@@ -1,5 +1,4 @@
-// The project's forms of tbb::parallel_for and tbb::parallel_pipeline.
-// ParallelFor: body(range) over ranges of
+// The project's one form of tbb::parallel_for: body(range) over ranges of
 // [0, n) of at least `grain` indices, with the fork and join announced to
 // ThreadSanitizer (tsan_sync.hpp). The blocked_range form copies the body
 // into TBB's task; the index form would hand the workers a reference into the
@@ -7,10 +6,13 @@
 #pragma once
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
 
 #include <cstddef>
+#include <exception>
+#include <thread>
 
 #include "tsan_sync.hpp"
 
@@ -30,43 +32,52 @@ void ParallelFor(std::size_t n, std::size_t grain, const Body& body) {
   TsanAcquire(&token);
 }
 
-// produce(i, slot) for i in [0, n) on the workers, then consume(i, slot) for
-// each i in order, one at a time, while later ones are produced: the shape
-// of a file formatted in pieces in parallel and written in order, with the
-// writing of piece i overlapping the formatting of the next. At most `slots`
-// pieces are in flight, and piece i owns slot i % slots from the start of
-// its produce to the end of its consume: pieces leave the pipeline in order,
-// so piece i + slots cannot enter before piece i has left. A caller keeps
-// one buffer per slot and reuses it.
+// produce(i, slot) for i in [0, n) on the workers, and consume(i, slot) for
+// each i in order on one thread: the shape of a file formatted in pieces in
+// parallel and written in order. In rounds of R = slots / 2 pieces: while
+// the workers produce round r, a writer thread of its own (std::thread:
+// one thread stays one thread, so with a single worker it runs in line)
+// consumes round r - 1, so piece i owns slot i % (2 R) from the start of
+// its produce to the end of its consume, and a caller keeps one buffer per
+// slot and reuses it. A failure of consume is rethrown here. (Not a
+// tbb::parallel_pipeline: the hand-off of its filters to the workers
+// happens inside libtbb.so, where ThreadSanitizer cannot see it.)
 template <class Produce, class Consume>
 void ParallelInOrder(std::size_t n, std::size_t slots, const Produce& produce, const Consume& consume) {
-  if (n == 0) return;
-  const char token = 0;
-  TsanRelease(&token);
-  std::size_t next = 0;
-  tbb::parallel_pipeline(
-      slots,
-      tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
-                                          [&](tbb::flow_control& control) -> std::size_t {
-                                            TsanAcquire(&token);
-                                            if (next == n) control.stop();
-                                            const std::size_t i = next++;
-                                            TsanRelease(&token);
-                                            return i;
-                                          }) &
-          tbb::make_filter<std::size_t, std::size_t>(tbb::filter_mode::parallel,
-                                                     [&](std::size_t i) {
-                                                       TsanAcquire(&token);
-                                                       produce(i, i % slots);
-                                                       TsanRelease(&token);
-                                                       return i;
-                                                     }) &
-          tbb::make_filter<std::size_t, void>(tbb::filter_mode::serial_in_order, [&](std::size_t i) {
-            TsanAcquire(&token);
-            consume(i, i % slots);
-            TsanRelease(&token);
-          }));
-  TsanAcquire(&token);
+  const std::size_t R = slots / 2 > 0 ? slots / 2 : 1, used = 2 * R;
+  const std::size_t rounds = (n + R - 1) / R;
+  const bool overlap = tbb::this_task_arena::max_concurrency() > 1 &&
+                       tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1;
+  auto consume_round = [&](std::size_t r) {
+    for (std::size_t i = r * R; i < (r + 1) * R && i < n; ++i) consume(i, i % used);
+  };
+  for (std::size_t r = 0; r <= rounds; ++r) {
+    const std::size_t first = r * R, count = r < rounds ? (n - first < R ? n - first : R) : 0;
+    std::exception_ptr failure;
+    std::thread writer;
+    struct Join {  // also when produce throws: a joinable thread must not be destroyed
+      std::thread& thread;
+      ~Join() {
+        if (thread.joinable()) thread.join();
+      }
+    } join{writer};
+    if (r > 0 && overlap && count > 0) {
+      writer = std::thread([&, r] {
+        try {
+          consume_round(r - 1);
+        } catch (...) {
+          failure = std::current_exception();
+        }
+      });
+    } else if (r > 0) {
+      consume_round(r - 1);
+    }
+    ParallelFor(count, 1, [&](const IndexRange& range) {
+      for (std::size_t i = first + range.begin(); i != first + range.end(); ++i) produce(i, i % used);
+    });
+    if (writer.joinable()) writer.join();
+    if (failure) std::rethrow_exception(failure);
+  }
 }
 
 }  // namespace heron

@@ -77,10 +77,10 @@ TEST(ThreadCount, ThicknessTermIndependentOfThreadCount) {
 
 // ParallelInOrder, the CSV sink's formatting in parallel and writing in
 // order: every piece is consumed once, in order, and finds in its slot what
-// its own produce left there, though later pieces are being produced into
-// the other slots meanwhile (more threads than slots, pieces of unequal cost).
+// its own produce left there, though the next round of pieces is being
+// produced into the other slots meanwhile (pieces of unequal cost).
 TEST(ThreadCount, PiecesAreConsumedInOrderFromTheirOwnSlots) {
-  constexpr std::size_t kPieces = 3000, kSlots = 3;
+  constexpr std::size_t kPieces = 3000, kSlots = 6;
   std::vector<std::vector<std::size_t>> slots(kSlots);
   std::vector<std::size_t> order;
   std::size_t wrong = 0;
@@ -88,11 +88,11 @@ TEST(ThreadCount, PiecesAreConsumedInOrderFromTheirOwnSlots) {
   arena.execute([&] {
     ParallelInOrder(
         kPieces, kSlots,
-        [&](std::size_t i, std::size_t slot) { slots[slot].assign(10 + (i * 7919) % 400, i); },
+        [&](std::size_t i, std::size_t slot) { slots[slot].assign(10 + (i * 7919) % 20000, i); },
         [&](std::size_t i, std::size_t slot) {
           order.push_back(i);
           const std::vector<std::size_t>& text = slots[slot];
-          if (text.size() != 10 + (i * 7919) % 400 ||
+          if (text.size() != 10 + (i * 7919) % 20000 ||
               std::count(text.begin(), text.end(), i) != static_cast<std::ptrdiff_t>(text.size()))
             ++wrong;
         });
