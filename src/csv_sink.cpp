@@ -10,9 +10,6 @@
 #include <string_view>
 #include <vector>
 
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
-
 #include "csv_file.hpp"
 #include "heron/sinks.hpp"
 #include "parallel_for.hpp"
@@ -147,9 +144,7 @@ void CsvSink::WriteBlock(const BlockView& block) {
   const std::size_t per_piece = std::max<std::size_t>(1, kRowsPerPiece / most_harmonics);  // observers
   const std::size_t pieces = (J + per_piece - 1) / per_piece;
   std::vector<std::string>& slots = state_->slots;
-  const std::size_t threads = static_cast<std::size_t>(
-      std::min<std::size_t>(tbb::this_task_arena::max_concurrency(),
-                            tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+  const std::size_t threads = AvailableThreads();
   slots.resize(2 * (threads > 1 ? kPiecesPerRoundPerThread * threads : 1));
   ParallelInOrder(
       spectra.size() * pieces, slots.size(),

@@ -15,8 +15,6 @@
 #include <utility>
 #include <vector>
 
-#include <tbb/global_control.h>
-
 #include "hdf5_chunks.hpp"
 #include "hdf5_handle.hpp"
 #include "hdf5_variables.hpp"
@@ -145,7 +143,7 @@ struct Hdf5Sink::State {
     Wait();
     std::vector<DatasetBlock> blocks = std::exchange(pending, {});
     if (blocks.empty()) return;
-    const bool threads = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1;
+    const bool threads = AvailableThreads() > 1;
     if (!overlap || !threads) {
       chunk_writer.Write(blocks, checker);
       return;

@@ -32,6 +32,15 @@ void ParallelFor(std::size_t n, std::size_t grain, const Body& body) {
   TsanAcquire(&token);
 }
 
+// The threads a parallel loop started here may use: the arena's, within the
+// run's limit (--threads, a tbb::global_control). One thread stays one
+// thread: the writers start no thread of their own when this is 1.
+inline std::size_t AvailableThreads() {
+  const std::size_t arena = static_cast<std::size_t>(tbb::this_task_arena::max_concurrency());
+  const std::size_t limit = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  return arena < limit ? arena : limit;
+}
+
 // produce(i, slot) for i in [0, n) on the workers, and consume(i, slot) for
 // each i in order on one thread: the shape of a file formatted in pieces in
 // parallel and written in order. In rounds of R = slots / 2 pieces: while
@@ -46,8 +55,7 @@ template <class Produce, class Consume>
 void ParallelInOrder(std::size_t n, std::size_t slots, const Produce& produce, const Consume& consume) {
   const std::size_t R = slots / 2 > 0 ? slots / 2 : 1, used = 2 * R;
   const std::size_t rounds = (n + R - 1) / R;
-  const bool overlap = tbb::this_task_arena::max_concurrency() > 1 &&
-                       tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1;
+  const bool overlap = AvailableThreads() > 1;
   auto consume_round = [&](std::size_t r) {
     for (std::size_t i = r * R; i < (r + 1) * R && i < n; ++i) consume(i, i % used);
   };
