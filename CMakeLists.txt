@@ -102,6 +102,7 @@ add_library(heron_core STATIC
   src/scheduler.cpp
   src/run.cpp
   src/memory.cpp
+  src/test_hold.cpp
   # levels
   src/levels.cpp
   src/level_floor.cpp

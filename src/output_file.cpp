@@ -10,6 +10,8 @@
 
 #include "heron/output_file.hpp"
 
+#include "test_hold.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -203,6 +205,7 @@ AtomicOutputFile::~AtomicOutputFile() {
 
 void AtomicOutputFile::Commit() {
   if (committed_) return;
+  HoldIfAsked("commit");
   // Data on disk before the name: after a crash the target is either the old
   // file or the whole new one.
   const int fd = ::open(temp_.c_str(), O_RDONLY | O_CLOEXEC);

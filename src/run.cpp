@@ -9,6 +9,7 @@
 #include "heron/error.hpp"
 #include "heron/levels.hpp"
 #include "phase_one_tables.hpp"
+#include "test_hold.hpp"
 
 namespace heron {
 namespace {
@@ -86,6 +87,7 @@ void RunCase(const Case& rc, const RunOptions& options, std::span<Sink* const> s
   s.sets = sets.size();
   for (const ObserverSet& set : sets) s.observers += set.size();
 
+  HoldIfAsked("evaluation");
   std::size_t done = 0, run_first = 0;
   BlockLevels levels;  // reused block after block
   for (std::size_t index = 0; index < sets.size(); ++index) {

@@ -24,6 +24,7 @@
 #include "heron/error.hpp"
 #include "heron/memory.hpp"
 #include "heron/output_file.hpp"
+#include "test_hold.hpp"
 
 #ifdef HERON_WITH_MPI
 #include "mpi/session.hpp"
@@ -90,6 +91,15 @@ int main(int argc, char** argv) {
       if (rank == 0) std::cerr << "heron: error: environment variable HERON_SIMD: " << e.what() << "\n";
       return 2;
     }
+  }
+
+  // A test-only hook (src/test_hold.hpp); refused here, before any work,
+  // when it is not one of its forms.
+  try {
+    heron::ValidateTestHold();
+  } catch (const std::invalid_argument& e) {
+    if (rank == 0) std::cerr << "heron: error: " << e.what() << "\n";
+    return 2;
   }
 
   try {

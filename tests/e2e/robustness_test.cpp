@@ -101,8 +101,9 @@ class Robustness : public ::testing::Test {
     return path;
   }
 
-  // Starts heron in work() with stdout to /dev/null and stderr captured.
-  pid_t Start(const std::vector<std::string>& args) const {
+  // Starts heron in work() with stdout to /dev/null and stderr captured;
+  // `hold` non-empty sets HERON_TEST_HOLD (src/test_hold.hpp) for it.
+  pid_t Start(const std::vector<std::string>& args, const std::string& hold = "") const {
     std::vector<std::string> argv = {HeronExecutable().string()};
     argv.insert(argv.end(), args.begin(), args.end());
     const std::string err = (base_ / "stderr").string();
@@ -110,6 +111,7 @@ class Robustness : public ::testing::Test {
     const pid_t pid = ::fork();
     if (pid == 0) {
       if (::chdir(dir.c_str()) != 0) ::_exit(126);
+      if (!hold.empty()) ::setenv("HERON_TEST_HOLD", hold.c_str(), 1);
       std::freopen("/dev/null", "r", stdin);
       std::freopen("/dev/null", "w", stdout);
       std::freopen(err.c_str(), "w", stderr);
@@ -142,22 +144,14 @@ class Robustness : public ::testing::Test {
            info.si_pid == pid;
   }
 
-  // Waits until process `pid` has a handler for `sig` (bit sig-1 of SigCgt in
-  // /proc/PID/status): loading heron's shared libraries (GDAL pulls in
-  // about a hundred) can take longer than the 0.3 s the tests wait.
-  static bool WaitUntilCatching(pid_t pid, int sig) {
-    const auto deadline = std::chrono::steady_clock::now() + 60s;
-    while (std::chrono::steady_clock::now() < deadline) {
-      std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-      for (std::string line; std::getline(status, line);) {
-        if (line.rfind("SigCgt:", 0) != 0) continue;
-        const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
-        if ((mask >> (sig - 1)) & 1ULL) return true;
-      }
+  // Waits until heron started with a hold says it is holding (it waits
+  // there for a signal, so nothing races it); false when it ended first.
+  bool WaitUntilHolding(pid_t pid) const {
+    for (;;) {
+      if (ReadFile(base_ / "stderr").find("heron: holding at ") != std::string::npos) return true;
       if (Ended(pid)) return false;
       std::this_thread::sleep_for(1ms);
     }
-    return false;
   }
 
   // Every file under `dir`, recursively, relative to it.
@@ -286,54 +280,53 @@ constexpr const char* kNeedsCleanup =
     "(include/heron/output_file.hpp) so that temporary files are removed";
 
 TEST_F(Robustness, SigtermDuringTheEvaluationExitsNonZeroAndLeavesNothing) {
-  const fs::path big = WriteCase("big.toml", H34WithObservers(20000));
-  const pid_t pid = Start({"run", big.string(), "--csv", "out.csv", "-o", "out.h5"});
-  EXPECT_TRUE(WaitUntilCatching(pid, SIGTERM)) << kNeedsCleanup;
-  std::this_thread::sleep_for(300ms);
+  // The run holds before its first block (HERON_TEST_HOLD=evaluation) with
+  // both outputs' temporary files open, so the signal always lands in the
+  // evaluation, however fast the machine.
+  const pid_t pid = Start({"run", kH151, "--csv", "out.csv", "-o", "out.h5"}, "evaluation");
+  ASSERT_TRUE(WaitUntilHolding(pid)) << "heron ended before its evaluation: " << Wait(pid).err;
+  EXPECT_TRUE(HasTemporary(work())) << "the outputs' temporary files exist during the evaluation";
   ::kill(pid, SIGTERM);
   const Result r = Wait(pid);
-  EXPECT_NE(r.exit_code, 0) << "the run finished within 0.3 s; make the case bigger";
   EXPECT_EQ(r.signal, 0) << kNeedsCleanup;
   if (r.signal == 0) {
     EXPECT_EQ(r.exit_code, 128 + SIGTERM) << r.err;
   }
-  EXPECT_FALSE(HasTemporary(work())) << testing::PrintToString(Files(work()));
+  EXPECT_NE(r.err.find("interrupted by signal 15; removed 2 temporary output file(s)"), std::string::npos)
+      << r.err;
   EXPECT_EQ(Files(work()), std::vector<std::string>{});
 }
 
-// The signal lands while an output file is being written: the test waits
-// until a temporary file exists, then signals. Parameter: the output option.
+TEST_F(Robustness, AnUnknownTestHoldIsRefusedBeforeAnyWork) {
+  for (const std::string hold : {"evaluatoin", "evaluation:0", "commit:x", "commit:2junk"}) {
+    const Result r = Wait(Start({"run", kH151, "--csv", "out.csv"}, hold));
+    EXPECT_EQ(r.exit_code, 2) << hold << ": " << r.err;
+    EXPECT_NE(r.err.find("HERON_TEST_HOLD: expected evaluation[:N] or commit[:N]"), std::string::npos) << r.err;
+    EXPECT_EQ(Files(work()), std::vector<std::string>{}) << hold;
+  }
+}
+
+// The signal lands while an output file is being committed: written in
+// full, not yet renamed onto its target (HERON_TEST_HOLD=commit holds
+// there). Parameter: the output option.
 class RobustnessWhileWriting : public Robustness,
                                public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(RobustnessWhileWriting, SignalRemovesTheTemporaryFile) {
   const std::string option = GetParam();
   const std::string target = option == "--csv" ? "out.csv" : "out.h5";
-  const fs::path big = WriteCase("big.toml", H34WithObservers(20000));
   for (const int sig : {SIGTERM, SIGINT}) {
-    const pid_t pid = Start({"run", big.string(), option, target});
-    bool seen = false;
-    const auto deadline = std::chrono::steady_clock::now() + 120s;
-    while (!seen && std::chrono::steady_clock::now() < deadline) {
-      seen = HasTemporary(work());
-      if (seen) break;
-      if (Ended(pid)) break;  // finished: the window was missed
-      std::this_thread::sleep_for(200us);
-    }
-    if (!seen) {
-      Wait(pid);
-      GTEST_SKIP() << "the write finished before its temporary file was seen";
-    }
+    const pid_t pid = Start({"run", kH151, option, target}, "commit");
+    ASSERT_TRUE(WaitUntilHolding(pid)) << "heron ended before committing " << target << ": " << Wait(pid).err;
+    EXPECT_TRUE(HasTemporary(work())) << testing::PrintToString(Files(work()));
     ::kill(pid, sig);
     const Result r = Wait(pid);
     EXPECT_EQ(r.signal, 0) << kNeedsCleanup;
     if (r.signal == 0) {
       EXPECT_EQ(r.exit_code, 128 + sig) << r.err;
     }
-    EXPECT_FALSE(HasTemporary(work())) << testing::PrintToString(Files(work()));
-    // The target is there only if the rename happened before the signal.
-    for (const auto& name : Files(work())) EXPECT_EQ(name, target);
-    fs::remove(work() / target);
+    EXPECT_NE(r.err.find("removed 1 temporary output file(s)"), std::string::npos) << r.err;
+    EXPECT_EQ(Files(work()), std::vector<std::string>{}) << "signal " << sig;
   }
 }
 

@@ -180,32 +180,45 @@ set +e; mpirun2 "$mpi" run "$here/small-grid.toml" --schedule sideways > schedul
 label="--schedule sideways under np 2: one message naming the choices"; check [ "$(grep -c 'sideways not in {dynamic,static}' schedule-mpi.out)" -eq 1 ]
 
 # 7. SIGTERM in the middle of a sweep (serially, and mpirun -np 2): no
-#    temporary file or directory left, the old target untouched.
+#    temporary file or directory left, the old target untouched. Nothing
+#    races the program: HERON_TEST_HOLD=evaluation:2 (src/test_hold.hpp)
+#    makes every process hold before its second case, with its first case's
+#    file in the scratch directory, and say so; the signal is sent once
+#    every process holds, and the checks run once every process has ended.
 for i in 1 2 3 4 5 6; do cp "$root/configs/h34-footprint.toml" "kill$i.toml"; done
 printf 'kill%s.toml\n' 1 2 3 4 5 6 > kill.txt
-killed_sweep() {  # $1: label, then the command line
-  local what=$1; shift
+alive() { [ -e "/proc/$1" ] && ! grep -q '^State:[[:space:]]*Z' "/proc/$1/status" 2>/dev/null; }
+holding() { grep -c '^heron: holding at evaluation 2 ' kill.log || true; }
+killed_sweep() {  # $1: label, $2: processes (ranks), then the command line
+  local what=$1 processes=$2; shift 2
   rm -rf killed.h5.sweep.* killed.h5.tmp.*
   echo "old bytes" > killed.h5 && cp killed.h5 killed.old
-  "$@" kill.txt -o killed.h5 -q > kill.log 2>&1 & local pid=$!
-  local waited=0
-  # Until the first case's file is in the scratch directory (at most 120 s).
-  until ls killed.h5.sweep.*/0.h5 >/dev/null 2>&1 || [ $waited -ge 1200 ]; do sleep 0.1; waited=$((waited + 1)); done
-  label="$what: the sweep was under way (a case file in its scratch directory)"
-  check ls -d killed.h5.sweep.* >/dev/null
+  HERON_TEST_HOLD=evaluation:2 "$@" kill.txt -o killed.h5 -q > kill.log 2>&1 & local pid=$!
+  ( sleep 600; kill -KILL $pid 2>/dev/null ) & local watchdog=$!  # a hang fails, never blocks CI
+  while [ "$(holding)" -lt "$processes" ] && alive $pid; do sleep 0.05; done
+  label="$what: every process holds before its second case ($(holding) of $processes)"
+  check [ "$(holding)" -eq "$processes" ]
+  label="$what: the sweep was under way (its first cases' files in its scratch directory)"
+  check ls killed.h5.sweep.*/0.h5 >/dev/null
+  local pids; pids=$(sed -n 's/^heron: holding at evaluation 2 (HERON_TEST_HOLD), pid \([0-9]*\)$/\1/p' kill.log)
   kill -TERM $pid
-  ( sleep 60; kill -KILL $pid 2>/dev/null ) & local watchdog=$!  # no hang, whatever happens
-  set +e; wait $pid; local rc=$?; kill $watchdog 2>/dev/null; wait $watchdog 2>/dev/null; set -e
-  sleep 2  # the ranks' handlers (mpirun sends them SIGTERM) finish
-  label="$what: killed, non-zero exit ($rc)"; check [ "$rc" -ne 0 ]
+  set +e; wait $pid; local rc=$?; set -e
+  # Every heron process has ended (mpirun may return before its ranks do);
+  # one still running after 600 s is a failure, not a wait.
+  local p deadline=$((SECONDS + 600)) running=
+  for p in $pids; do while alive "$p" && [ $SECONDS -lt $deadline ]; do sleep 0.05; done; done
+  for p in $pids; do if alive "$p"; then running="$running $p"; kill -KILL "$p"; fi; done
+  kill $watchdog 2>/dev/null; wait $watchdog 2>/dev/null || true
+  label="$what: every heron process ended (still running:${running:- none})"; check [ -z "$running" ]
+  label="$what: killed, non-zero exit ($rc)"; check [ "$rc" -ne 0 -a "$rc" -ne 137 ]
   label="$what: no scratch directory or temporary file left"
   check [ -z "$(ls -d killed.h5.sweep.* killed.h5.tmp.* 2>/dev/null)" ]
   label="$what: the target keeps its old bytes"; check cmp killed.old killed.h5
   label="$what: the handler says what it removed"; check grep -q "interrupted by signal 15; removed [1-9]" kill.log
   cat kill.log >> kill-all.log
 }
-killed_sweep "SIGTERM during a serial sweep" "$serial" sweep
-killed_sweep "SIGTERM during an np 2 sweep" mpirun --allow-run-as-root --oversubscribe -np 2 "$mpi" sweep --threads 1
+killed_sweep "SIGTERM during a serial sweep" 1 "$serial" sweep
+killed_sweep "SIGTERM during an np 2 sweep" 2 mpirun --allow-run-as-root --oversubscribe -np 2 "$mpi" sweep --threads 1
 
 # 8. A flyover ([flight]): the same RunFlyover, its hub-relative points
 #    shared out among the ranks; the files compared with one process's
