@@ -108,6 +108,8 @@ class Robustness : public ::testing::Test {
     argv.insert(argv.end(), args.begin(), args.end());
     const std::string err = (base_ / "stderr").string();
     const std::string dir = work().string();
+    // An earlier run's stderr must not be read as this one's (WaitUntilHolding).
+    fs::remove(err);
     const pid_t pid = ::fork();
     if (pid == 0) {
       if (::chdir(dir.c_str()) != 0) ::_exit(126);
