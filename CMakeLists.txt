@@ -73,83 +73,87 @@ endif()
 # In the order of the data flow (docs/ARCHITECTURE.md).
 add_library(heron_core STATIC
   # case (input)
-  src/error.cpp
-  src/azimuth_series.cpp
-  src/observers.cpp
-  src/case.cpp
-  src/model_scope.cpp
-  src/deck_reader.cpp
-  src/config_reader.cpp
-  src/toml_keys.cpp
-  src/observer_set_reader.cpp
-  src/flight.cpp
-  src/flight_reader.cpp
-  src/georeference.cpp
-  src/utm_crs.cpp
-  src/gis_loader.cpp
-  src/options.cpp
+  src/base/error.cpp
+  src/case/azimuth_series.cpp
+  src/case/observers.cpp
+  src/case/case.cpp
+  src/case/atmosphere.cpp
+  src/case/model_options.cpp
+  src/output/model_scope.cpp
+  src/input/deck_reader.cpp
+  src/input/config_reader.cpp
+  src/input/toml_keys.cpp
+  src/input/observer_set_reader.cpp
+  src/case/flight.cpp
+  src/input/flight_reader.cpp
+  src/case/georeference.cpp
+  src/case/utm_crs.cpp
+  src/case/gis_module_loader.cpp
+  src/run/options.cpp
   # phase one
-  src/kinematics.cpp
-  src/coefficients.cpp
-  src/source_table.cpp
-  src/phase_one.cpp
+  src/source/kinematics.cpp
+  src/source/coefficients.cpp
+  src/source/source_table.cpp
+  src/source/phase_one.cpp
   # per-observer evaluator and its kernels
-  src/acoustics.cpp
-  src/evaluator.cpp
-  src/diagnostics.cpp
-  src/groups.cpp
+  src/acoustics/acoustics.cpp
+  src/acoustics/evaluate.cpp
+  src/acoustics/evaluator.cpp
+  src/acoustics/diagnostics.cpp
+  src/acoustics/groups.cpp
   # scheduler and the run
-  src/scheduler.cpp
-  src/run.cpp
-  src/memory.cpp
-  src/test_hold.cpp
+  src/run/scheduler.cpp
+  src/run/run.cpp
+  src/base/memory.cpp
+  src/base/thread_scope.cpp
+  src/base/test_hold.cpp
   # levels
-  src/levels.cpp
-  src/level_floor.cpp
+  src/levels/levels.cpp
+  src/source/level_floor.cpp
   # propagation
-  src/propagation.cpp
-  src/reflection.cpp
+  src/acoustics/propagation.cpp
+  src/acoustics/reflection.cpp
   # sinks
-  src/output_file.cpp
-  src/hdf5_handle.cpp
-  src/hdf5_variables.cpp
-  src/hdf5_chunks.cpp
-  src/hdf5_sink.cpp
-  src/rotor_thrust.cpp
-  src/csv_sink.cpp
-  src/csv_file.cpp
-  src/report.cpp
-  src/sinks.cpp
-  src/version.cpp
+  src/base/output_file.cpp
+  src/output/hdf5/handle.cpp
+  src/output/hdf5/variables.cpp
+  src/output/hdf5/chunks.cpp
+  src/output/hdf5/sink.cpp
+  src/source/rotor_thrust.cpp
+  src/output/csv/sink.cpp
+  src/output/csv/file.cpp
+  src/output/report.cpp
+  src/output/sinks.cpp
+  src/base/version.cpp
   # flyover: exposure metrics of fixed observers along a flight path
-  src/exposure.cpp
-  src/flyover.cpp
-  src/flyover_sinks.cpp
-  src/flyover_history.cpp  # --history: per-step levels and harmonics of chosen observers
-  src/flyover_sound.cpp    # --wav: the sound synthesised from them
-  src/wav_writer.cpp
+  src/levels/exposure.cpp
+  src/flyover/flyover.cpp
+  src/flyover/sinks.cpp
+  src/flyover/history.cpp  # --history: per-step levels and harmonics of chosen observers
+  src/flyover/sound.cpp    # --wav: the sound synthesised from them
+  src/flyover/wav_writer.cpp
   # heron sweep
-  src/sweep.cpp
+  src/run/sweep.cpp
   # heron export: results file -> raster -> GeoTIFF and contours
-  src/export.cpp
-  src/results_reader.cpp
-  src/raster.cpp
-  src/norah2_hemisphere_writer.cpp
+  src/export/export.cpp
+  src/export/results_reader.cpp
+  src/export/raster.cpp
+  src/export/norah2_hemisphere_writer.cpp
 )
 add_library(heron::core ALIAS heron_core)
 
-# The GIS module (src/gis/module.hpp): everything that needs GDAL or netCDF,
+# The GIS module (src/case/gis_module.hpp): everything that needs GDAL or netCDF,
 # a shared module loaded on first use, so that a run without a georeference
 # does not load their ~110 libraries. Only its table is exported.
-add_library(heron_gis MODULE src/gis/module.cpp src/gis/crs.cpp src/gis/gis_writer.cpp
-            src/gis/aam_sphere_writer.cpp src/error.cpp src/version.cpp)
+add_library(heron_gis MODULE src/export/gis/module.cpp src/export/gis/crs.cpp src/export/gis/gis_writer.cpp
+            src/export/gis/aam_sphere_writer.cpp src/base/error.cpp src/base/version.cpp)
 set_target_properties(heron_gis PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(heron_gis PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(heron_gis PRIVATE cxx_std_20)
 target_link_libraries(heron_gis PRIVATE heron_warnings GDAL::GDAL netCDF::netcdf)
 install(TARGETS heron_gis LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-set_property(SOURCE src/gis_loader.cpp APPEND PROPERTY
+set_property(SOURCE src/case/gis_module_loader.cpp APPEND PROPERTY
              COMPILE_DEFINITIONS HERON_GIS_INSTALL_LIBDIR="${CMAKE_INSTALL_FULL_LIBDIR}"
                                  HERON_GIS_LIBDIR_NAME="${CMAKE_INSTALL_LIBDIR}")
 # HERON_MPI: the distributed driver (mpirun heron run/sweep), on parallel HDF5.
@@ -176,7 +180,7 @@ target_include_directories(heron_core PRIVATE ${SNDFILE_INCLUDE_DIRS})
 # Whatever links the core can need the GIS module at run time.
 add_dependencies(heron_core heron_gis)
 # Only version.cpp reads it, so a version bump recompiles one file.
-set_property(SOURCE src/version.cpp APPEND PROPERTY
+set_property(SOURCE src/base/version.cpp APPEND PROPERTY
              COMPILE_DEFINITIONS HERON_VERSION="${PROJECT_VERSION}")
 # The kernels never read errno; without this, every sqrt is a possible
 # library call with a side effect and the sample loops cannot vectorise.
@@ -185,11 +189,11 @@ if(HERON_NATIVE)
   target_compile_options(heron_core PUBLIC -march=native)
 endif()
 
-# Phase II's vectorised loops (src/simd/kernels.cpp), compiled once per
-# x86-64 instruction-set level and chosen at run time (src/acoustics.cpp), so
+# Phase II's vectorised loops (src/acoustics/simd/kernels.cpp), compiled once per
+# x86-64 instruction-set level and chosen at run time (src/acoustics/acoustics.cpp), so
 # the default build uses AVX2 or AVX-512 where the CPU has them and gives
 # the same bits everywhere: no FMA contraction, and AVX-512F does not imply
-# FMA (src/simd/kernels.hpp). HERON_NATIVE builds one level, "native", for
+# FMA (src/acoustics/simd/kernels.hpp). HERON_NATIVE builds one level, "native", for
 # this machine only (FMA allowed: its results may differ in the last bits).
 if(HERON_NATIVE)
   set(HERON_SIMD_LEVELS native)
@@ -204,11 +208,12 @@ else()
   set(HERON_SIMD_FLAGS_generic "")
 endif()
 foreach(level IN LISTS HERON_SIMD_LEVELS)
-  add_library(heron_simd_${level} OBJECT src/simd/kernels.cpp)
+  add_library(heron_simd_${level} OBJECT src/acoustics/simd/kernels.cpp)
   target_compile_features(heron_simd_${level} PRIVATE cxx_std_20)
   target_compile_definitions(heron_simd_${level} PRIVATE HERON_SIMD_LEVEL=${level})
   target_compile_options(heron_simd_${level} PRIVATE -fno-math-errno
                          $<IF:$<BOOL:${HERON_NATIVE}>,-ffp-contract=fast,-ffp-contract=off> ${HERON_SIMD_FLAGS_${level}})
+  target_include_directories(heron_simd_${level} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(heron_simd_${level} PRIVATE heron_warnings)
   target_sources(heron_core PRIVATE $<TARGET_OBJECTS:heron_simd_${level}>)
   string(TOUPPER ${level} upper)

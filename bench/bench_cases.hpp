@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "heron/deck_reader.hpp"
-#include "heron/case.hpp"
-#include "heron/units.hpp"
+#include "heron/input/deck_reader.hpp"
+#include "heron/case/case.hpp"
+#include "heron/base/units.hpp"
 
 #ifndef HERON_SOURCE_DIR
 #error "HERON_SOURCE_DIR (the repository root, a string literal) must be defined by the build"

@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "heron/acoustics.hpp"
-#include "heron/memory.hpp"
-#include "heron/run.hpp"
+#include "heron/acoustics/acoustics.hpp"
+#include "heron/base/memory.hpp"
+#include "heron/run/run.hpp"
 
 int main(int argc, char** argv) {
   // As `heron run` does: iterations reuse the pages of the previous one.

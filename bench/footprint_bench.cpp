@@ -16,9 +16,9 @@
 #include <algorithm>
 
 #include "bench_cases.hpp"
-#include "heron/coefficients.hpp"
-#include "heron/run.hpp"
-#include "heron/source_table.hpp"
+#include "heron/source/coefficients.hpp"
+#include "heron/run/run.hpp"
+#include "heron/source/source_table.hpp"
 #include "heron1_1969_baseline.hpp"
 
 namespace heron::bench {

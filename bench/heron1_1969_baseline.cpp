@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "heron/kinematics.hpp"
-#include "heron/units.hpp"
+#include "heron/source/kinematics.hpp"
+#include "heron/base/units.hpp"
 
 namespace heron::bench {
 

@@ -21,8 +21,8 @@
 
 #include <vector>
 
-#include "heron/coefficients.hpp"
-#include "heron/case.hpp"
+#include "heron/source/coefficients.hpp"
+#include "heron/case/case.hpp"
 
 namespace heron::bench {
 

@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "bench_cases.hpp"
-#include "heron/acoustics.hpp"
-#include "heron/coefficients.hpp"
-#include "heron/source_table.hpp"
+#include "heron/acoustics/acoustics.hpp"
+#include "heron/source/coefficients.hpp"
+#include "heron/source/source_table.hpp"
 #include "heron1_1969_baseline.hpp"
 
 namespace heron::bench {

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "bench_cases.hpp"
-#include "heron/run.hpp"
+#include "heron/run/run.hpp"
 
 namespace {
 

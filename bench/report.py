@@ -230,7 +230,7 @@ Wall-time thread ratios are only meaningful when the load average above is
 below 2 (the machine is shared); the CPU ms column of a threaded run is the
 main thread's only.
 
-heron1 mode's kernel (src/simd/kernels.cpp, Heron1History): the
+heron1 mode's kernel (src/acoustics/simd/kernels.cpp, Heron1History): the
 M / B x B (sample, blade) retarded-time chains of an observer iterate in
 lock step, one chain per lane (2 lanes at sse2, 4 at avx2, 8 at avx512),
 two vectors at a time, each lane with its own harmonic count and stopping

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "bench_cases.hpp"
-#include "heron/memory.hpp"
-#include "heron/run.hpp"
+#include "heron/base/memory.hpp"
+#include "heron/run/run.hpp"
 
 int main(int argc, char** argv) {
   heron::RetainFreedMemory();

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # The test programs find the GIS module (libheron_gis.so, built in the top of
-# the build tree) where heron finds it: beside themselves (src/gis_loader.cpp).
+# the build tree) where heron finds it: beside themselves (src/case/gis_module_loader.cpp).
 # A link, not a RUNPATH: AddressSanitizer intercepts dlopen, so the loader
 # would search the sanitizer runtime's paths instead of the test program's.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/libheron_gis.so
@@ -118,6 +118,16 @@ set_tests_properties(SimdObjectsDefineOnlyTheirEntryPoints PROPERTIES LABELS uni
 
 # The shipped cases against the stored digests of a reference run: CSV and
 # report bytes, every HDF5 dataset and attribute (tests/regression/).
+# The layer rule of docs/ARCHITECTURE.md ("## Layers") over every #include of
+# src/ and include/, and the check's own failure on a crafted upward include.
+add_test(NAME Layers.NoFolderIncludesALaterLayer
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layers.py --root ${PROJECT_SOURCE_DIR})
+add_test(NAME Layers.CheckFailsOnAnUpwardOrBareInclude
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layers.py --root ${PROJECT_SOURCE_DIR}
+                 --self-test)
+set_tests_properties(Layers.NoFolderIncludesALaterLayer Layers.CheckFailsOnAnUpwardOrBareInclude
+                     PROPERTIES LABELS unit)
+
 add_test(NAME RegressionOutputsUnchanged
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_test.py
                  $<TARGET_FILE:heron> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/regression_work)

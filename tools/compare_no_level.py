@@ -3,7 +3,7 @@
 
     compare_no_level.py OLD.h5 NEW.h5
 
-OLD was written before harmonics below the floor (include/heron/level_floor.hpp)
+OLD was written before harmonics below the floor (include/heron/source/level_floor.hpp)
 became "no level", NEW after. Every dataset must be equal, except that
   - spl_*, p_cos_*, p_sin_* may hold the _FillValue in NEW where OLD has a
     number (a harmonic now below the floor); those OLD levels are listed;

@@ -33,7 +33,7 @@ sanitize=(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit
 cxxflags=(-std=c++20 -O1 -g "${sanitize[@]}" -Iinclude -Isrc $(pkg-config --cflags tomlplusplus))
 # georeference: the TOML reader checks an EPSG code (UTM zones built in,
 # utm_crs; others through GDAL/PROJ, in the GIS module that gis_loader
-# dlopens from the fuzzers' own directory: src/gis/module.hpp, built below).
+# dlopens from the fuzzers' own directory: src/case/gis_module.hpp, built below).
 sources=(error azimuth_series observers case georeference utm_crs gis_loader propagation deck_reader config_reader
          toml_keys observer_set_reader flight flight_reader)
 headers=(include/heron/*.hpp src/*.hpp src/gis/*.hpp)
@@ -53,8 +53,8 @@ for s in "${sources[@]}"; do
 done
 # The GIS module, as CMake builds it (CMakeLists.txt, heron_gis), with the
 # fuzzers' sanitizers.
-gis=(src/gis/module.cpp src/gis/crs.cpp src/gis/gis_writer.cpp src/gis/aam_sphere_writer.cpp src/error.cpp
-     src/version.cpp)
+gis=(src/export/gis/module.cpp src/export/gis/crs.cpp src/export/gis/gis_writer.cpp src/export/gis/aam_sphere_writer.cpp src/base/error.cpp
+     src/base/version.cpp)
 sum=$(cat "${gis[@]}" "${headers[@]}" | sha1sum | cut -d' ' -f1)-$(echo "${cxxflags[*]}" | sha1sum | cut -c1-8)
 if [ ! -f "$out/libheron_gis.so" ] || [ "$(cat "$out/libheron_gis.so.sum" 2>/dev/null)" != "$sum" ]; then
   echo "fuzz: linking $out/libheron_gis.so" >&2

@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "heron/error.hpp"
-#include "heron/export.hpp"
+#include "heron/base/error.hpp"
+#include "heron/export/export.hpp"
 
 namespace heron {
 

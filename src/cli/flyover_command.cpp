@@ -5,10 +5,10 @@
 #include <memory>
 #include <vector>
 
-#include "heron/error.hpp"
-#include "heron/flyover.hpp"
-#include "heron/flyover_history.hpp"
-#include "heron/flyover_sound.hpp"
+#include "heron/base/error.hpp"
+#include "heron/flyover/flyover.hpp"
+#include "heron/flyover/history.hpp"
+#include "heron/flyover/sound.hpp"
 
 namespace heron::cli {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cli/run_command.hpp"
-#include "heron/case.hpp"
+#include "heron/case/case.hpp"
 
 namespace heron::cli {
 

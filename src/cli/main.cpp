@@ -20,11 +20,11 @@
 #include "cli/export_cli.hpp"
 #include "cli/run_command.hpp"
 #include "cli/sweep_command.hpp"
-#include "heron/acoustics.hpp"
-#include "heron/error.hpp"
-#include "heron/memory.hpp"
-#include "heron/output_file.hpp"
-#include "test_hold.hpp"
+#include "heron/acoustics/acoustics.hpp"
+#include "heron/base/error.hpp"
+#include "heron/base/memory.hpp"
+#include "heron/base/output_file.hpp"
+#include "base/test_hold.hpp"
 
 #ifdef HERON_WITH_MPI
 #include "mpi/session.hpp"

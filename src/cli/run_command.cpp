@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "cli/flyover_command.hpp"
-#include "heron/config_reader.hpp"
-#include "heron/error.hpp"
-#include "heron/run.hpp"
+#include "heron/input/config_reader.hpp"
+#include "heron/base/error.hpp"
+#include "heron/run/run.hpp"
 
 #ifdef HERON_WITH_MPI
 #include "mpi/distributed_run.hpp"

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "heron/options.hpp"
-#include "heron/sinks.hpp"
+#include "heron/run/options.hpp"
+#include "heron/output/sinks.hpp"
 
 namespace heron::cli {
 

@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "heron/sweep.hpp"
+#include "heron/run/sweep.hpp"
 
 namespace heron::cli {
 

@@ -4,7 +4,7 @@
 
 #include <mpi.h>
 
-#include "heron/error.hpp"
+#include "heron/base/error.hpp"
 
 namespace heron::mpi {
 

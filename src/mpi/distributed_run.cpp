@@ -15,9 +15,9 @@
 #include <utility>
 #include <vector>
 
-#include "heron/config_reader.hpp"
-#include "heron/flyover.hpp"
-#include "heron/scheduler.hpp"
+#include "heron/input/config_reader.hpp"
+#include "heron/flyover/flyover.hpp"
+#include "heron/run/scheduler.hpp"
 #include "mpi/agree.hpp"
 #include "mpi/exchange.hpp"
 #include "mpi/parallel_file.hpp"
@@ -99,9 +99,10 @@ enum class Delivery { kSlabs, kWhole };
 // scheduler serves any number of RunCase calls in turn (a flyover's legs).
 class DistributedScheduler final : public BlockScheduler {
  public:
-  DistributedScheduler(MPI_Comm comm, Schedule schedule, Timings& timings, Delivery delivery = Delivery::kSlabs)
+  DistributedScheduler(MPI_Comm comm, Schedule schedule, int threads, Timings& timings,
+                       Delivery delivery = Delivery::kSlabs)
       : comm_(comm), dynamic_(schedule == Schedule::kDynamic), whole_(delivery == Delivery::kWhole),
-        timings_(timings) {
+        threads_(threads), timings_(timings) {
     MPI_Comm_rank(comm, &rank_);
     MPI_Comm_size(comm, &ranks_);
     StartQueue();
@@ -112,7 +113,8 @@ class DistributedScheduler final : public BlockScheduler {
     // The set's sources with no observers: what a rank with no rows writes,
     // and the shape of an exchanged block.
     Agreed(comm_, [&] {
-      empty_ = EvaluateObservers(rc, phase_one, {}, [&](std::size_t i) { return NameObserver(rc, set, plain, i); });
+      empty_ = EvaluateObservers(rc, phase_one, {}, [&](std::size_t i) { return NameObserver(rc, set, plain, i); },
+                               threads_);
     });
     row_ = Shape(set).columns;
   }
@@ -144,7 +146,7 @@ class DistributedScheduler final : public BlockScheduler {
       failure = CaptureFailure([&] {
         pieces.push_back({first, EvaluateObservers(rc, phase_one, positions, [&](std::size_t j) {
                             return NameObserver(rc, set, plain, first + j);
-                          })});
+                          }, threads_)});
       });
       timings_.phase_two_s += Now() - t1;
       timings_.observers += count;
@@ -259,6 +261,7 @@ class DistributedScheduler final : public BlockScheduler {
   MPI_Comm comm_;
   bool dynamic_;
   bool whole_;
+  int threads_;  // oneTBB workers of each task's arena (0: all cores)
   Timings& timings_;
   int rank_ = 0, ranks_ = 1;
   std::unique_ptr<WorkQueue> queue_;
@@ -394,7 +397,7 @@ RunResult RunFlyoverOnRanks(MPI_Comm comm, const RunRequest& req, const Case& rc
         if (!req.hdf5_path.empty()) sinks.push_back(std::make_unique<RootExposureSink>(comm, std::move(hdf5), timings));
         if (!req.csv_path.empty()) sinks.push_back(std::make_unique<RootExposureSink>(comm, std::move(csv), timings));
       });
-      scheduler = std::make_unique<DistributedScheduler>(comm, req.schedule, timings, Delivery::kWhole);
+      scheduler = std::make_unique<DistributedScheduler>(comm, req.schedule, req.options.threads, timings, Delivery::kWhole);
       std::vector<ExposureSink*> pointers;
       for (const auto& s : sinks) pointers.push_back(s.get());
       RunControl control;
@@ -464,7 +467,7 @@ RunResult RunDistributed(const RunRequest& req) {
             timings));
       }
     });
-    scheduler = std::make_unique<DistributedScheduler>(comm, req.schedule, timings);
+    scheduler = std::make_unique<DistributedScheduler>(comm, req.schedule, req.options.threads, timings);
     if (!req.csv_path.empty()) {
       std::unique_ptr<Sink> csv;
       Agreed(comm, [&] {

@@ -50,10 +50,10 @@
 
 #include <string>
 
-#include "heron/error.hpp"
-#include "heron/options.hpp"
-#include "heron/run.hpp"
-#include "heron/sinks.hpp"
+#include "heron/base/error.hpp"
+#include "heron/run/options.hpp"
+#include "heron/run/run.hpp"
+#include "heron/output/sinks.hpp"
 
 namespace heron::mpi {
 

@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "heron/results.hpp"
+#include "heron/acoustics/results.hpp"
 
 namespace heron::mpi {
 

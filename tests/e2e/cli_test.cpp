@@ -460,7 +460,7 @@ TEST_F(Cli, CenterOnHubIsAcceptedAsCentreOnHub) {
 
 namespace heron_gis_module_cli {
 
-// GDAL and netCDF live in the GIS module (libheron_gis.so, src/gis/module.hpp),
+// GDAL and netCDF live in the GIS module (libheron_gis.so, src/case/gis_module.hpp),
 // loaded only by what needs them. A copy of heron in a directory without the
 // module still runs a case without a georeference; a georeferenced case
 // fails with a message naming the module and where it was looked for.

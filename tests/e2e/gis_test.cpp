@@ -25,12 +25,12 @@
 #include <utility>
 #include <vector>
 
-#include "heron/error.hpp"
-#include "heron/export.hpp"
+#include "heron/base/error.hpp"
+#include "heron/export/export.hpp"
 #include "cli/export_cli.hpp"
-#include "heron/georeference.hpp"
-#include "gis/module.hpp"
-#include "utm_crs.hpp"
+#include "heron/case/georeference.hpp"
+#include "case/gis_module.hpp"
+#include "case/utm_crs.hpp"
 
 namespace {
 

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <string>
 
-#include "heron/deck_reader.hpp"
-#include "heron/error.hpp"
-#include "heron/case.hpp"
+#include "heron/input/deck_reader.hpp"
+#include "heron/base/error.hpp"
+#include "heron/case/case.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -181,7 +181,7 @@ label="--schedule sideways under np 2: one message naming the choices"; check [ 
 
 # 7. SIGTERM in the middle of a sweep (serially, and mpirun -np 2): no
 #    temporary file or directory left, the old target untouched. Nothing
-#    races the program: HERON_TEST_HOLD=evaluation:2 (src/test_hold.hpp)
+#    races the program: HERON_TEST_HOLD=evaluation:2 (src/base/test_hold.hpp)
 #    makes every process hold before its second case, with its first case's
 #    file in the scratch directory, and say so; the signal is sent once
 #    every process holds, and the checks run once every process has ended.

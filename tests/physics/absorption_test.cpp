@@ -12,8 +12,8 @@
 
 #include <cmath>
 
-#include "heron/propagation.hpp"
-#include "heron/run.hpp"
+#include "heron/acoustics/propagation.hpp"
+#include "heron/run/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

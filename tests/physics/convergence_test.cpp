@@ -22,8 +22,8 @@
 #include <cstdio>
 #include <string>
 
-#include "heron/deck_reader.hpp"
-#include "heron/run.hpp"
+#include "heron/input/deck_reader.hpp"
+#include "heron/run/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

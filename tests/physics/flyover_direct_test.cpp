@@ -14,7 +14,7 @@
 // method that sums harmonics 1..K does not have; the crossfade is
 // power-complementary about each end, so it keeps the abrupt path's exposure.
 
-#include "heron/flyover.hpp"
+#include "heron/flyover/flyover.hpp"
 
 #include <gtest/gtest.h>
 
@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "heron/config_reader.hpp"
+#include "heron/input/config_reader.hpp"
 
 namespace heron {
 namespace {

@@ -3,7 +3,7 @@
 // from X, thread independence, the reception time step's effect, and legs
 // with their own rotor states.
 
-#include "heron/flyover.hpp"
+#include "heron/flyover/flyover.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "heron/config_reader.hpp"
+#include "heron/input/config_reader.hpp"
 
 namespace heron {
 namespace {

@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "heron/run.hpp"
+#include "heron/run/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

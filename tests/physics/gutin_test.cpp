@@ -27,7 +27,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "heron/run.hpp"
+#include "heron/run/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

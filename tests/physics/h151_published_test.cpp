@@ -35,9 +35,9 @@
 #include <string>
 #include <vector>
 
-#include "heron/deck_reader.hpp"
-#include "heron/run.hpp"
-#include "heron/units.hpp"
+#include "heron/input/deck_reader.hpp"
+#include "heron/run/run.hpp"
+#include "heron/base/units.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

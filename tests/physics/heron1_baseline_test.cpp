@@ -19,8 +19,8 @@
 #include <cmath>
 
 #include "../../bench/heron1_1969_baseline.cpp"
-#include "heron/deck_reader.hpp"
-#include "heron/run.hpp"
+#include "heron/input/deck_reader.hpp"
+#include "heron/run/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

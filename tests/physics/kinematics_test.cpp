@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "heron/kinematics.hpp"
+#include "heron/source/kinematics.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

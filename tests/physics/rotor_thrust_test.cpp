@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include "rotor_thrust.hpp"
+#include "source/rotor_thrust.hpp"
 
 namespace heron::physics_test {
 namespace {

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "heron/acoustics.hpp"
-#include "heron/deck_reader.hpp"
-#include "heron/run.hpp"
+#include "heron/acoustics/acoustics.hpp"
+#include "heron/input/deck_reader.hpp"
+#include "heron/run/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

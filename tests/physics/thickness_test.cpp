@@ -38,11 +38,11 @@
 #include <string>
 #include <vector>
 
-#include "heron/acoustics.hpp"
-#include "heron/config_reader.hpp"
-#include "heron/error.hpp"
-#include "heron/phase_one.hpp"
-#include "heron/run.hpp"
+#include "heron/acoustics/acoustics.hpp"
+#include "heron/input/config_reader.hpp"
+#include "heron/base/error.hpp"
+#include "heron/source/phase_one.hpp"
+#include "heron/run/run.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

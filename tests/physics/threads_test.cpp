@@ -10,9 +10,9 @@
 
 #include <tbb/task_arena.h>
 
-#include "heron/deck_reader.hpp"
-#include "heron/run.hpp"
-#include "parallel_for.hpp"
+#include "heron/input/deck_reader.hpp"
+#include "heron/run/run.hpp"
+#include "base/parallel_for.hpp"
 #include "test_cases.hpp"
 
 namespace heron::physics_test {

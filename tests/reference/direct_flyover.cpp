@@ -7,9 +7,9 @@
 
 #include <toml++/toml.h>
 
-#include "heron/error.hpp"
-#include "heron/kinematics.hpp"
-#include "heron/units.hpp"
+#include "heron/base/error.hpp"
+#include "heron/source/kinematics.hpp"
+#include "heron/base/units.hpp"
 
 namespace heron::reference {
 namespace {

@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "heron/case.hpp"
+#include "heron/case/case.hpp"
 
 namespace heron::reference {
 

@@ -25,9 +25,9 @@
 
 #include "direct_flyover.hpp"
 #include "exposure_metrics.hpp"
-#include "heron/config_reader.hpp"
-#include "heron/error.hpp"
-#include "parallel_for.hpp"
+#include "heron/input/config_reader.hpp"
+#include "heron/base/error.hpp"
+#include "base/parallel_for.hpp"
 
 namespace {
 

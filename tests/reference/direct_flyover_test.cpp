@@ -33,9 +33,9 @@
 
 #include "direct_flyover.hpp"
 #include "exposure_metrics.hpp"
-#include "heron/config_reader.hpp"
-#include "heron/scheduler.hpp"
-#include "heron/units.hpp"
+#include "heron/input/config_reader.hpp"
+#include "heron/run/scheduler.hpp"
+#include "heron/base/units.hpp"
 
 namespace heron::reference {
 namespace {

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "heron/config_reader.hpp"
-#include "heron/error.hpp"
-#include "heron/case.hpp"
+#include "heron/input/config_reader.hpp"
+#include "heron/base/error.hpp"
+#include "heron/case/case.hpp"
 
 namespace heron {
 namespace {
@@ -99,9 +99,9 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BadInput);
 
 // The nearest-key suggestion of an unknown TOML key, and the floor below
 // which an amplitude is no level.
-#include "heron/level_floor.hpp"
-#include "heron/units.hpp"
-#include "toml_keys.hpp"
+#include "heron/source/level_floor.hpp"
+#include "heron/base/units.hpp"
+#include "input/toml_keys.hpp"
 
 namespace heron {
 namespace {

@@ -1,16 +1,16 @@
 // The TOML case reader: equivalence with the deck, units, defaults, the
 // samples form and every rejection class.
 
-#include "heron/config_reader.hpp"
+#include "heron/input/config_reader.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "heron/deck_reader.hpp"
-#include "heron/error.hpp"
-#include "heron/units.hpp"
+#include "heron/input/deck_reader.hpp"
+#include "heron/base/error.hpp"
+#include "heron/base/units.hpp"
 
 namespace heron {
 namespace {

@@ -1,7 +1,7 @@
 // The HERON 1 card deck reader: the FORMAT rules of configs/DECK-FORMAT.md,
 // the sample case h151.deck, the conversion to SI and every rejection class.
 
-#include "heron/deck_reader.hpp"
+#include "heron/input/deck_reader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "heron/error.hpp"
-#include "heron/legacy_units.hpp"
-#include "heron/units.hpp"
+#include "heron/base/error.hpp"
+#include "heron/input/legacy_units.hpp"
+#include "heron/base/units.hpp"
 
 namespace heron {
 namespace {

@@ -2,14 +2,14 @@
 // level held for T seconds, the standard's tone-burst responses of the F and
 // S time weightings (Table 4), and the 10 dB-down duration.
 
-#include "heron/exposure.hpp"
+#include "heron/levels/exposure.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "heron/units.hpp"
+#include "heron/base/units.hpp"
 
 namespace heron {
 namespace {

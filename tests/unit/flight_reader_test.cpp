@@ -8,10 +8,10 @@
 #include <cmath>
 #include <string>
 
-#include "heron/config_reader.hpp"
-#include "heron/deck_reader.hpp"
-#include "heron/error.hpp"
-#include "heron/flyover.hpp"
+#include "heron/input/config_reader.hpp"
+#include "heron/input/deck_reader.hpp"
+#include "heron/base/error.hpp"
+#include "heron/flyover/flyover.hpp"
 
 namespace heron {
 namespace {

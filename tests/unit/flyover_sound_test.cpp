@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "heron/flyover_sound.hpp"
+#include "heron/flyover/sound.hpp"
 
 namespace {
 

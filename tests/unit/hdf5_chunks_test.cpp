@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "hdf5_chunks.hpp"
-#include "hdf5_handle.hpp"
+#include "output/hdf5/chunks.hpp"
+#include "output/hdf5/handle.hpp"
 
 namespace heron {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "heron/propagation.hpp"
+#include "heron/acoustics/propagation.hpp"
 
 namespace heron {
 namespace {

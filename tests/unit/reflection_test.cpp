@@ -7,8 +7,8 @@
 #include <cmath>
 #include <complex>
 
-#include "heron/reflection.hpp"
-#include "heron/units.hpp"
+#include "heron/acoustics/reflection.hpp"
+#include "heron/base/units.hpp"
 
 namespace heron {
 namespace {

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# The per-level kernel objects (src/simd/kernels.cpp compiled with -mavx2,
+# The per-level kernel objects (src/acoustics/simd/kernels.cpp compiled with -mavx2,
 # -mavx512f, ...) may define no global symbol but their two entry points: an
 # inline or template function defined there would be a weak symbol that the
 # linker may keep for the whole program, so an AVX-512 copy of, say, a
 # std:: helper could run on a CPU without AVX-512 and crash it
-# (src/simd/kernels.hpp).   usage: simd_objects_check.sh OBJECT...
+# (src/acoustics/simd/kernels.hpp).   usage: simd_objects_check.sh OBJECT...
 set -euo pipefail
 status=0
 for object in "$@"; do

@@ -1,7 +1,7 @@
 // Levels people use: A-weighting against the IEC 61672-1 table, and the
 // energy sums of OASPL and dB(A).
 
-#include "heron/levels.hpp"
+#include "heron/levels/levels.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Writers on a small hand-made result (no engine): layout, values, units,
 // and that a failed write leaves neither a temporary nor a changed target.
 
-#include "heron/sinks.hpp"
+#include "heron/output/sinks.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -20,9 +20,9 @@
 #include <malloc.h>
 #endif
 
-#include "heron/memory.hpp"
-#include "heron/run.hpp"
-#include "heron/case.hpp"
+#include "heron/base/memory.hpp"
+#include "heron/run/run.hpp"
+#include "heron/case/case.hpp"
 
 namespace heron {
 namespace {

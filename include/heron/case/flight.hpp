@@ -1,0 +1,56 @@
+// A flight path: rotor 1's hub flies straight legs between waypoints at
+// constant speed, and fixed observers on the ground hear it pass
+// (configs/TOML-FORMAT.md, [flight]).
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "heron/case/observers.hpp"
+
+namespace heron {
+
+struct Case;
+
+// One straight leg of the path, flown from `start` (at time t_start) to `end`
+// (at t_end) at constant velocity. Times are s from the first waypoint.
+struct FlightLeg {
+  Vec3 start{};     // m, fixed axes
+  Vec3 end{};       // m
+  Vec3 velocity{};  // m/s: the leg's direction times the speed
+  double t_start = 0.0;  // s
+  double t_end = 0.0;    // s
+  std::size_t stage = 0; // its [[flight.leg]] in Flight::stages (0 without them)
+
+  // The hub on the leg's line at time t (s), extrapolated beyond the leg's
+  // ends (the quasi-steady method's hub-relative point at reception time).
+  Vec3 Position(double t) const;
+  bool Level() const { return velocity[2] == 0.0; }
+};
+
+// A [[flight.leg]]: waypoints flown at one speed with the rotor state of
+// one case file. Its first waypoint is the previous stage's last.
+struct FlightStage {
+  std::vector<Vec3> waypoints;        // rotor 1's hub, m, fixed axes; at least two
+  double speed = 0.0;                 // m/s along the stage, > 0
+  std::shared_ptr<const Case> state;  // the leg's case: its rotors fly the stage; none: the case's own
+  std::string origin;                 // "file:line:col: flight.leg[i]", for messages
+};
+
+struct Flight {
+  std::vector<Vec3> waypoints;  // rotor 1's hub, m, fixed axes; at least two (with stages: all of theirs, joined)
+  double speed = 0.0;           // m/s along the path, > 0 (with stages: the first stage's)
+  std::vector<FlightStage> stages;  // [[flight.leg]]; none: one rotor state and `speed` throughout
+  std::string origin;           // "file:line:col: flight", for messages
+  std::string waypoints_origin; // where `waypoints` was given
+
+  std::vector<FlightLeg> Legs() const;
+  double Duration() const;  // s, first waypoint to last
+};
+
+// The distance (m) from point p to the segment [a, b].
+double DistanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b);
+
+}  // namespace heron

@@ -1,0 +1,141 @@
+// The flyover run: what fixed observers hear while rotor 1's hub flies the
+// case's [flight] path, as exposure metrics per observer (heron/exposure.hpp).
+//
+// Quasi-steady method (README, "Flyover"): a ground observer at
+// x_o hears at reception time t the field that HERON's evaluator gives for an
+// observer moving with the hub at the hub-relative point xi = x_o - x_h(t)
+// (the hub on the line of the leg whose time window holds the emission time
+// tau_e, c (t - tau_e) = |x_o - x_h(tau_e)|; none: nothing arrives), at the
+// Doppler-shifted frequencies a fixed observer hears; its mean square is the
+// energy sum of the harmonics, A-weighted each at its received frequency.
+// Every hub-relative point goes through RunCase (Phase I, the scheduler, the
+// levels) as an observer of a case with the leg's rotor state.
+//
+//   heron::FlyoverHdf5Sink hdf5("out.h5", rotor_case, options, history);
+//   heron::ExposureSink* sinks[] = {&hdf5};
+//   heron::FlyoverSummary summary;
+//   heron::RunFlyover(rotor_case, options, sinks, &summary);
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "heron/case/case.hpp"
+#include "heron/levels/exposure.hpp"
+#include "heron/case/flight.hpp"
+#include "heron/flyover/history.hpp"
+#include "heron/run/run.hpp"
+
+namespace heron {
+
+// The exposures of observers [first, first + positions.size()) of `set`;
+// `run_first` counts the observers of the sets before it (CSV numbers them
+// through the run).
+struct ExposureBlock {
+  const ObserverSet& set;
+  bool plain = false;
+  std::size_t first = 0;
+  std::size_t run_first = 0;
+  std::span<const Vec3> positions;     // m, fixed axes
+  std::span<const Exposure> exposures;
+};
+
+class ExposureSink {
+ public:
+  virtual ~ExposureSink() = default;
+  virtual void BeginSet(const ObserverSet& /*set*/, bool /*plain*/) {}
+  virtual void WriteBlock(const ExposureBlock& block) = 0;
+  virtual void Finish(const ConvergenceSummary& convergence) = 0;
+};
+
+struct FlyoverOptions {
+  // Largest reception time step, s. On a leg along a grid axis the step is
+  // the time the hub takes for spacing / q, q the smallest whole number that
+  // keeps it at most this; elsewhere it is this.
+  double max_time_step_s = 0.5;
+  // Evaluate every observer and time on its own even where one hub-relative
+  // map would serve (for tests of the map).
+  bool per_observer = false;
+  // Observers whose step-by-step histories go to history sinks
+  // (heron/flyover_history.hpp); committed with the other outputs.
+  HistoryRequest history;
+};
+
+struct FlyoverSummary {
+  Summary evaluation;            // the hub-relative evaluations, summed over legs and sets
+  std::size_t observers = 0;     // fixed observers
+  std::size_t sets = 0;
+  std::size_t legs = 0;
+  std::size_t mapped_legs = 0;   // (leg, set) pairs served by one hub-relative map
+  std::size_t direct_legs = 0;   // (leg, set) pairs evaluated per observer and time
+  std::size_t hub_relative_points = 0;
+  double min_time_step_s = 0.0, max_time_step_s = 0.0;
+  double exposure_s = 0.0;       // time weighting and sums
+  double total_s = 0.0;
+
+  std::string BriefReport() const;
+};
+
+// The rotors whose state flies `leg`: its [[flight.leg]]'s case's, or the
+// case's own.
+const std::vector<Rotor>& LegRotors(const Case& rotor_case, const FlightLeg& leg);
+
+// The case as flown on `leg` with LegRotors' state: every rotor's hub velocity is the leg's, rotor
+// 1's hub at the leg's start at time 0 (leg time), the other rotors at their
+// offsets from rotor 1 in rotor 1's flight-path axes turned to the leg's
+// heading, blade azimuths advanced to the leg's start time; no flight, no
+// observers.
+Case LegCase(const Case& rotor_case, const FlightLeg& leg);
+
+// The track for outputs: the waypoints (m) and the times the hub passes them (s).
+std::vector<double> WaypointTimes(const Flight& flight);
+
+// Runs a case with [flight]: throws InputError (the key path, the values)
+// for a path or observer outside the model, before any sink commits.
+void RunFlyover(const Case& rotor_case, const RunOptions& options, std::span<ExposureSink* const> sinks,
+                FlyoverSummary* summary, const RunControl& control = {}, const FlyoverOptions& flyover = {});
+
+// The outputs a flyover run writes: HDF5 and CSV. `report` (--report, the
+// harmonics at observers moving with the hub) throws InputError naming the
+// case's [flight].
+void CheckFlyoverOutputs(const Case& rotor_case, bool report);
+
+// CSV, one row per observer:
+//   observer,x_m,y_m,z_m,sel_a_db,sel_z_db,lasmax_db,lafmax_db,t_lasmax_s,duration_10db_s
+class FlyoverCsvSink final : public ExposureSink {
+ public:
+  explicit FlyoverCsvSink(const std::string& path);
+  ~FlyoverCsvSink() override;
+  FlyoverCsvSink(const FlyoverCsvSink&) = delete;
+  FlyoverCsvSink& operator=(const FlyoverCsvSink&) = delete;
+  void WriteBlock(const ExposureBlock& block) override;
+  void Finish(const ConvergenceSummary& convergence) override;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// HDF5 (docs/OUTPUT-FORMAT.md, "Flyover files"): per set sel_a, sel_z,
+// lasmax, lafmax, t_lasmax, duration_10db on the set's dimensions; the track
+// in the root group.
+class FlyoverHdf5Sink final : public ExposureSink {
+ public:
+  FlyoverHdf5Sink(const std::string& path, const Case& rotor_case, const RunOptions& options,
+                  const std::string& history, int compression);
+  ~FlyoverHdf5Sink() override;
+  FlyoverHdf5Sink(const FlyoverHdf5Sink&) = delete;
+  FlyoverHdf5Sink& operator=(const FlyoverHdf5Sink&) = delete;
+  void BeginSet(const ObserverSet& set, bool plain) override;
+  void WriteBlock(const ExposureBlock& block) override;
+  void Finish(const ConvergenceSummary& convergence) override;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace heron

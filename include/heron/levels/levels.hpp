@@ -1,0 +1,57 @@
+// Levels people use, from the pressure harmonics: SPL per harmonic, the
+// overall level (OASPL), the A-weighted level and the totals over sources.
+// Every output takes its levels from here; no writer computes one.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "heron/acoustics/results.hpp"
+#include "heron/base/unzeroed_vector.hpp"
+
+namespace heron {
+
+// SPL of a peak harmonic amplitude: 20 log10(P / sqrt(2) / 20 uPa).
+double SplFromAmplitude(double amplitude_pa);
+
+// IEC 61672-1:2013 A-weighting (eq. E.6 with A_1000 = -2.000 dB), in dB, at f (Hz).
+double AWeightingDb(double frequency_hz);
+
+// Energy sum of levels (dB): 10 log10 sum 10^(L/10). Empty -> -infinity.
+double EnergySumDb(std::span<const double> levels_db);
+
+// Overall level of harmonics given as SPL (dB re 20 uPa): their energy sum.
+double OverallLevelDb(std::span<const double> spl_db);
+
+// A-weighted level: each harmonic weighted at its own (Doppler) frequency,
+// then energy-summed. Both spans have one entry per harmonic.
+double AWeightedLevelDb(std::span<const double> spl_db, std::span<const double> frequency_hz);
+
+// The levels of one source (a rotor, or a coherent group) at a block of
+// observers. A harmonic of exactly zero amplitude has no level: -infinity
+// here (writers mark it as missing), and it is left out of the sums; an
+// observer with no level at all has -infinity overall levels. ComputeLevels
+// writes every element of the arrays (sized without zeroing).
+struct SourceLevels {
+  int num_harmonics = 0;
+  bool independent = true;           // not a member of a coherent group: counted in the totals
+  UnzeroedVector<double> spl_db;     // [j * num_harmonics + (k - 1)], dB re 20 uPa, rms
+  UnzeroedVector<double> oaspl_db;   // per observer, dB
+  UnzeroedVector<double> dba_db;     // per observer, dB(A)
+};
+
+struct BlockLevels {
+  std::vector<SourceLevels> sources;  // the block's rotors, then its groups
+  // All rotors: the independent sources (groups, and rotors in no group)
+  // added by energy; -infinity where no source has a level.
+  UnzeroedVector<double> total_oaspl_db;
+  UnzeroedVector<double> total_dba_db;
+};
+
+BlockLevels ComputeLevels(const Footprint& block);
+// The same into `out`, reusing its arrays (a streamed run keeps one for all
+// its blocks). Observers are evaluated in parallel (oneTBB); the values do
+// not depend on the thread count.
+void ComputeLevels(const Footprint& block, BlockLevels& out);
+
+}  // namespace heron

@@ -1,0 +1,123 @@
+// Sinks: where a run's results go, block by block. RunCase (heron/run.hpp)
+// hands every sink each set (BeginSet), each block of its observers with
+// their levels (WriteBlock), and the run's convergence at the end (Finish).
+// Files are written to a temporary beside the target and renamed on Finish,
+// so no partial file is ever left; destroying a sink before Finish removes
+// its temporary file.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <ostream>
+#include <span>
+#include <string>
+
+#include "heron/base/version.hpp"
+#include "heron/levels/levels.hpp"
+#include "heron/case/observers.hpp"
+#include "heron/case/model_options.hpp"
+#include "heron/acoustics/results.hpp"
+#include "heron/case/case.hpp"
+
+namespace heron {
+
+// One block as the sinks receive it: the results and levels of observers
+// [first, first + positions.size()) of `set`. `run_first` counts the
+// observers of the sets before this one too (CSV numbers them through the
+// run). `plain`: the set is the case's own observer list.
+struct BlockView {
+  const ObserverSet& set;
+  bool plain = false;
+  std::size_t first = 0;
+  std::size_t run_first = 0;
+  std::span<const Vec3> positions;
+  const Footprint& spectra;
+  const BlockLevels& levels;
+};
+
+class Sink {
+ public:
+  virtual ~Sink() = default;
+  // Whether the sink takes the results of this set at all.
+  virtual bool Wants(const ObserverSet& /*set*/, bool /*plain*/) const { return true; }
+  virtual void BeginSet(const ObserverSet& /*set*/, bool /*plain*/) {}
+  virtual void WriteBlock(const BlockView& block) = 0;
+  virtual void Finish(const ConvergenceSummary& convergence) = 0;
+};
+
+// Deflate level of the HDF5 datasets by default (BENCHMARKS.md compares the
+// levels: size against writing time).
+constexpr int kDefaultHdf5Compression = 1;
+
+struct ParallelFile;  // the MPI driver's communicator (src/mpi/parallel_file.hpp)
+
+struct Hdf5Options {
+  int compression = kDefaultHdf5Compression;  // 0 = none, 1..9 = deflate level (after the byte shuffle)
+  // Open the file on every rank of an MPI communicator (collective metadata
+  // and transfers); null: an ordinary serial file.
+  const ParallelFile* parallel = nullptr;
+};
+
+// The HDF5 file of docs/OUTPUT-FORMAT.md: one group per set, chunked
+// datasets written block by block (grid blocks hold whole rows), so memory
+// stays bounded for any grid.
+class Hdf5Sink final : public Sink {
+ public:
+  Hdf5Sink(const std::string& path, const Case& rotor_case, const ModelOptions& options,
+           const std::string& history, const Hdf5Options& hdf5 = {});
+  ~Hdf5Sink() override;
+  Hdf5Sink(const Hdf5Sink&) = delete;
+  Hdf5Sink& operator=(const Hdf5Sink&) = delete;
+
+  void BeginSet(const ObserverSet& set, bool plain) override;
+  void WriteBlock(const BlockView& block) override;
+  void Finish(const ConvergenceSummary& convergence) override;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// CSV, one row per (rotor or group, observer, harmonic):
+//   rotor,observer,x_m,y_m,z_m,harmonic,frequency_hz,p_cos_pa,p_sin_pa,spl_db
+// observers numbered through the whole run.
+class CsvSink final : public Sink {
+ public:
+  explicit CsvSink(const std::string& path);
+  ~CsvSink() override;
+  CsvSink(const CsvSink&) = delete;
+  CsvSink& operator=(const CsvSink&) = delete;
+
+  void WriteBlock(const BlockView& block) override;
+  void Finish(const ConvergenceSummary& convergence) override;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// The text report of the plain observer list, in the spirit of the 1969
+// print, written to `out` on Finish (a case with only observer sets gets a
+// one-line note instead).
+class ReportSink final : public Sink {
+ public:
+  ReportSink(const Case& rotor_case, std::ostream& out);
+  bool Wants(const ObserverSet& set, bool plain) const override;
+  void WriteBlock(const BlockView& block) override;
+  void Finish(const ConvergenceSummary& convergence) override;
+
+ private:
+  const Case& rotor_case_;
+  std::ostream& out_;
+  Footprint points_;
+  BlockLevels levels_;
+};
+
+// One whole Footprint of the case's plain observer list into a file or a
+// stream (for tests and tools that evaluate with EvaluateFootprint).
+void WriteCsv(const Case& rotor_case, const Footprint& footprint, const std::string& path);
+void WriteHdf5(const Case& rotor_case, const Footprint& footprint, const std::string& path);
+void WriteReport(const Case& rotor_case, const Footprint& footprint, std::ostream& out);
+
+
+}  // namespace heron

@@ -1,0 +1,18 @@
+// What a run is asked to do, independent of where its results go: the
+// model's choices (heron/case/model_options.hpp) and the worker threads.
+// Every driver (heron run, heron sweep, the MPI driver) validates them here,
+// once.
+#pragma once
+
+#include "heron/case/model_options.hpp"
+
+namespace heron {
+
+struct RunOptions : ModelOptions {
+  int threads = 0;  // 0: all cores
+
+  // ModelOptions::Validate, and InputError for negative threads.
+  void Validate() const;
+};
+
+}  // namespace heron

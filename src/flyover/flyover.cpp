@@ -1,0 +1,454 @@
+// The flyover run (heron/flyover.hpp). Per observer set and leg, a plan
+// says which hub-relative points the set's observers need at which
+// reception times; the points go through RunCase as the observers of the
+// leg's case; the exposure stage then reads each observer's history from
+// them.
+//
+// A leg along a grid axis (level, a grid with uniform spacing d along it):
+// the reception time step is dt = d / (q V), so between steps the hub moves
+// a whole 1/q of the spacing, and an observer at grid column i hears at step
+// n the hub-relative point of lattice column q i -+ n on the row of its own
+// lateral offset. One hub-relative map (rows: the grid's, columns: the
+// lattice over the leg and the propagation tail) serves every observer and
+// time, with no interpolation: each observer's history holds exactly the
+// values a per-observer evaluation would give. Elsewhere (turned legs, lists,
+// spheres, climbing legs) every observer's hub-relative points are
+// evaluated on their own: no interpolation either, at a cost of the number
+// of steps times the observers.
+
+#include "heron/flyover/flyover.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "heron/base/error.hpp"
+#include "heron/source/kinematics.hpp"
+#include "heron/base/units.hpp"
+#include "base/parallel_for.hpp"
+
+namespace heron {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double Distance(const Vec3& a, const Vec3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// Mean square (Pa^2) of a level in dB re 20 uPa; no level: none.
+double MeanSquare(double level_db) {
+  const double p0 = kReferencePressurePa;
+  return std::isfinite(level_db) ? p0 * p0 * std::pow(10.0, level_db / 10.0) : 0.0;
+}
+
+// Takes the levels stage's totals (independent sources by energy, each
+// harmonic A-weighted at its own received frequency) as mean squares.
+class MeanSquareCollector final : public Sink {
+ public:
+  MeanSquareCollector(std::vector<double>& a, std::vector<double>& z, HarmonicCapture* capture = nullptr)
+      : a_(a), z_(z), capture_(capture) {}
+  void WriteBlock(const BlockView& block) override {
+    if (capture_ != nullptr) capture_->Take(block);
+    for (std::size_t j = 0; j < block.positions.size(); ++j) {
+      a_[block.first + j] = MeanSquare(block.levels.total_dba_db[j]);
+      z_[block.first + j] = MeanSquare(block.levels.total_oaspl_db[j]);
+    }
+  }
+  void Finish(const ConvergenceSummary&) override {}
+
+ private:
+  std::vector<double>& a_;
+  std::vector<double>& z_;
+  HarmonicCapture* capture_ = nullptr;
+};
+
+// Whether `axis` values are uniform: x[i] = x[0] + i d to rounding.
+bool Uniform(const std::vector<double>& axis, double& d) {
+  if (axis.size() < 2) return false;
+  d = (axis.back() - axis.front()) / static_cast<double>(axis.size() - 1);
+  if (!(d > 0)) return false;
+  for (std::size_t i = 0; i < axis.size(); ++i) {
+    const double expected = axis.front() + static_cast<double>(i) * d;
+    if (std::abs(axis[i] - expected) > 1e-9 * std::max({1.0, std::abs(expected), d})) return false;
+  }
+  return true;
+}
+
+// What one leg needs of one set.
+struct LegPlan {
+  const FlightLeg* leg = nullptr;
+  bool last = false;
+  double dt = 0.0;           // s
+  double half_period = 0.0;  // T / 2 of rotor 1, s (see ReceptionTime)
+  std::size_t steps = 0;     // n = 0 .. steps - 1
+  // The map: the axis the leg flies along (0: x, 1: y), its sign, q, the
+  // lattice's first column m_min and width.
+  bool mapped = false;
+  int axis = 0, sign = 1;
+  long q = 1, m_min = 0;
+  std::size_t width = 0, nx = 0;
+  // Per observer: the accepted steps [first_n, first_n + count), and (per
+  // observer evaluation) where its points start.
+  std::vector<std::size_t> first_n, count, offset;
+  std::vector<double> t_first, t_last;  // per observer: the window of arrivals from the leg, s
+  ObserverSet points;              // the hub-relative points, leg-case axes
+  std::vector<double> ms_a, ms_z;  // their mean squares, Pa^2
+  std::optional<HarmonicCapture> capture;  // the harmonics of the points histories read
+
+  // The evaluator's observer at P + xi moves with the hub at constant offset
+  // xi - V T/2 over its analysis period [0, T): the fixed observer has that
+  // offset at leg time n dt + T/2.
+  double ReceptionTime(std::size_t n) const { return leg->t_start + static_cast<double>(n) * dt + half_period; }
+  std::size_t Index(std::size_t j, std::size_t n) const {
+    if (!mapped) return offset[j] + (n - first_n[j]);
+    const std::size_t row = j / nx, column = j % nx;
+    const long along = axis == 0 ? static_cast<long>(column) : static_cast<long>(row);
+    const std::size_t m = static_cast<std::size_t>(q * along - sign * static_cast<long>(n) - m_min);
+    return axis == 0 ? row * width + m : m * nx + column;
+  }
+};
+
+// The part of step n of `plan` (held over [t_n - dt/2, t_n + dt/2)) during
+// which x_o receives sound emitted on the leg: the window [t_first, t_last]
+// between the arrivals of what the hub emitted at the leg's start and end
+// (reception time grows with emission time), so consecutive legs share their
+// corner's arrival time and the path's ends are cut exactly. Returns the
+// overlap's length (s) and its end.
+struct Overlap {
+  double length = 0.0;
+  double end = 0.0;
+};
+Overlap StepOverlap(const LegPlan& plan, std::size_t j, std::size_t n) {
+  const double t = plan.ReceptionTime(n);
+  const double begin = std::max(t - 0.5 * plan.dt, plan.t_first[j]);
+  const double end = std::min(t + 0.5 * plan.dt, plan.t_last[j]);
+  return {std::max(0.0, end - begin), end};
+}
+
+LegPlan Plan(const Case& rc, const ObserverSet& set, const std::vector<Vec3>& positions, const FlightLeg& leg,
+             bool last, const FlyoverOptions& options, bool allow_map) {
+  LegPlan plan;
+  plan.leg = &leg;
+  plan.last = last;
+  plan.half_period = 0.5 / rc.rotors[0].BladePassageFrequencyHz();
+  const double speed = std::sqrt(leg.velocity[0] * leg.velocity[0] + leg.velocity[1] * leg.velocity[1] +
+                                 leg.velocity[2] * leg.velocity[2]);
+  // A leg along a grid axis with uniform spacing there: the map.
+  double d = 0.0;
+  const bool level = leg.Level();
+  if (!allow_map) {
+  } else if (set.kind == ObserverSetKind::kGrid && level && leg.velocity[1] == 0.0 && Uniform(set.x, d)) {
+    plan.axis = 0;
+    plan.mapped = true;
+  } else if (set.kind == ObserverSetKind::kGrid && level && leg.velocity[0] == 0.0 && Uniform(set.y, d)) {
+    plan.axis = 1;
+    plan.mapped = true;
+  }
+  if (plan.mapped) {
+    plan.q = std::max<long>(1, static_cast<long>(std::ceil(d / (speed * options.max_time_step_s) - 1e-9)));
+    plan.dt = d / (static_cast<double>(plan.q) * speed);
+    plan.sign = leg.velocity[plan.axis] > 0 ? 1 : -1;
+  } else {
+    plan.dt = options.max_time_step_s;
+  }
+  // Reception ends by t_end + the longest propagation time from the leg.
+  double reach = 0.0;
+  for (const Vec3& x : positions) reach = std::max({reach, Distance(x, leg.start), Distance(x, leg.end)});
+  const double c0 = rc.c0;
+  const double last_reception = (leg.t_end - leg.t_start) + reach / (c0 - speed);
+  plan.steps = static_cast<std::size_t>(std::ceil(last_reception / plan.dt)) + 2;
+
+  const std::size_t J = positions.size();
+  plan.first_n.assign(J, 0);
+  plan.count.assign(J, 0);
+  plan.t_first.assign(J, 0.0);
+  plan.t_last.assign(J, 0.0);
+  // The accepted steps of each observer: one run of steps overlapping its
+  // window.
+  ParallelFor(J, 256, [&](const IndexRange& r) {
+    for (std::size_t j = r.begin(); j != r.end(); ++j) {
+      plan.t_first[j] = leg.t_start + Distance(positions[j], leg.start) / c0;
+      plan.t_last[j] = leg.t_end + Distance(positions[j], leg.end) / c0;
+      std::size_t n = 0;
+      while (n < plan.steps && StepOverlap(plan, j, n).length <= 0.0) ++n;
+      plan.first_n[j] = n;
+      while (n < plan.steps && StepOverlap(plan, j, n).length > 0.0) ++n;
+      plan.count[j] = n - plan.first_n[j];
+    }
+  });
+
+  plan.points.kind = plan.mapped ? ObserverSetKind::kGrid : ObserverSetKind::kList;
+  plan.points.origin = set.origin;
+  plan.points.name = "hub-relative points of set " + set.name;
+  if (plan.mapped) {
+    // Lattice columns m = q i - sign n over every column i and step n.
+    const std::vector<double>& along = plan.axis == 0 ? set.x : set.y;
+    const long span_i = plan.q * static_cast<long>(along.size() - 1), span_n = static_cast<long>(plan.steps - 1);
+    plan.m_min = plan.sign > 0 ? -span_n : 0;
+    const long m_max = plan.sign > 0 ? span_i : span_i + span_n;
+    plan.width = static_cast<std::size_t>(m_max - plan.m_min + 1);
+    plan.nx = set.x.size();
+    const double s = d / static_cast<double>(plan.q);
+    std::vector<double> lattice(plan.width);
+    for (std::size_t m = 0; m < plan.width; ++m)
+      lattice[m] = along.front() + static_cast<double>(static_cast<long>(m) + plan.m_min) * s;
+    // P + xi = the lattice itself (P: the leg's start, the leg case's hub).
+    plan.points.x = plan.axis == 0 ? lattice : set.x;
+    plan.points.y = plan.axis == 0 ? set.y : lattice;
+    plan.points.z = set.z;
+  } else {
+    plan.offset.assign(J, 0);
+    std::size_t total = 0;
+    for (std::size_t j = 0; j < J; ++j) {
+      plan.offset[j] = total;
+      total += plan.count[j];
+    }
+    if (total > kMaxObserversPerSet) {
+      throw InputError(rc.flight->origin + ": set " + set.name + ": expected at most " +
+                       std::to_string(kMaxObserversPerSet) + " hub-relative points per leg, found " +
+                       std::to_string(total) + " (a grid flown across its axes is evaluated per observer and time)");
+    }
+    plan.points.points.resize(total);
+    ParallelFor(J, 256, [&](const IndexRange& r) {
+      for (std::size_t j = r.begin(); j != r.end(); ++j) {
+        for (std::size_t c = 0; c < plan.count[j]; ++c) {
+          const std::size_t n = plan.first_n[j] + c;
+          const Vec3 hub = leg.Position(leg.t_start + static_cast<double>(n) * plan.dt);
+          Vec3& p = plan.points.points[plan.offset[j] + c];
+          for (int k = 0; k < 3; ++k) p[k] = leg.start[k] + (positions[j][k] - hub[k]);
+        }
+      }
+    });
+  }
+  return plan;
+}
+
+// The requested observers of a set: (local index, run-wide number).
+std::vector<std::pair<std::size_t, std::size_t>> HistoryObservers(const HistoryRequest& request, std::size_t run_first,
+                                                                  std::size_t J) {
+  std::vector<std::pair<std::size_t, std::size_t>> found;
+  if (request.empty()) return found;
+  for (std::size_t number : request.observers)
+    if (number > run_first && number <= run_first + J) found.emplace_back(number - run_first - 1, number);
+  return found;
+}
+
+// The hub-relative points of `plan` the requested observers read.
+std::vector<std::size_t> HistoryPoints(const LegPlan& plan,
+                                       const std::vector<std::pair<std::size_t, std::size_t>>& observers) {
+  std::vector<std::size_t> points;
+  for (const auto& [j, number] : observers)
+    for (std::size_t c = 0; c < plan.count[j]; ++c) points.push_back(plan.Index(j, plan.first_n[j] + c));
+  return points;
+}
+
+// Each requested observer's history: the steps its exposure was computed
+// from (the same overlaps and mean squares), with the harmonics kept.
+void WriteHistories(const Case& rc, const std::vector<LegPlan>& plans,
+                    const std::vector<std::pair<std::size_t, std::size_t>>& observers,
+                    const std::vector<Vec3>& positions, const std::vector<Exposure>& exposures,
+                    const HistoryRequest& request) {
+  for (const auto& [j, number] : observers) {
+    ObserverHistory h;
+    h.observer = number;
+    h.position = positions[j];
+    h.exposure = exposures[j];
+    for (const LegPlan& plan : plans) {
+      if (!plan.capture || plan.count[j] == 0) continue;
+      h.sources = plan.capture->sources();
+      h.harmonics = plan.capture->harmonics();
+      for (std::size_t c = 0; c < plan.count[j]; ++c) {
+        const std::size_t n = plan.first_n[j] + c;
+        const std::size_t i = plan.Index(j, n);
+        const Overlap o = StepOverlap(plan, j, n);
+        HistoryStep step;
+        step.sample = {o.end, o.length, plan.ms_a[i], plan.ms_z[i]};
+        step.t_s = plan.ReceptionTime(n);
+        step.hub = EmittingHub(*plan.leg, positions[j], step.t_s, rc.c0);
+        plan.capture->Fill(i, step);
+        h.steps.push_back(std::move(step));
+      }
+    }
+    for (HistorySink* sink : request.sinks) sink->Write(h);
+  }
+}
+
+}  // namespace
+
+const std::vector<Rotor>& LegRotors(const Case& rc, const FlightLeg& leg) {
+  if (rc.flight && leg.stage < rc.flight->stages.size() && rc.flight->stages[leg.stage].state)
+    return rc.flight->stages[leg.stage].state->rotors;
+  return rc.rotors;
+}
+
+Case LegCase(const Case& rc, const FlightLeg& leg) {
+  const std::vector<Rotor>& state = LegRotors(rc, leg);
+  Case lc = rc;
+  lc.rotors = state;
+  lc.flight.reset();
+  lc.observers.clear();
+  lc.observer_sets.clear();
+  const Rotor& first = state[0];
+  const double chi0 = Heading(first);
+  Rotor moved = first;
+  moved.hub_velocity = leg.velocity;
+  const double chi = Heading(moved);
+  for (std::size_t h = 0; h < lc.rotors.size(); ++h) {
+    Rotor& r = lc.rotors[h];
+    // The offset from rotor 1 in rotor 1's flight-path axes (eq. 5 inverted:
+    // x = dX cos chi + dY sin chi, y = dX sin chi - dY cos chi), then turned
+    // to the leg's heading by eq. 5.
+    const double dX = r.hub_position[0] - first.hub_position[0], dY = r.hub_position[1] - first.hub_position[1];
+    const double dZ = r.hub_position[2] - first.hub_position[2];
+    const double x = dX * std::cos(chi0) + dY * std::sin(chi0), y = dX * std::sin(chi0) - dY * std::cos(chi0);
+    r.hub_position = {leg.start[0] + x * std::cos(chi) + y * std::sin(chi),
+                      leg.start[1] + x * std::sin(chi) - y * std::cos(chi), leg.start[2] + dZ};
+    r.hub_velocity = leg.velocity;
+    r.psi0 += r.omega * leg.t_start;  // the blades turn on through the waypoints
+  }
+  return lc;
+}
+
+std::vector<double> WaypointTimes(const Flight& flight) {
+  std::vector<double> times{0.0};
+  for (const FlightLeg& leg : flight.Legs()) times.push_back(leg.t_end);
+  return times;
+}
+
+std::string FlyoverSummary::BriefReport() const {
+  char line[640];
+  std::snprintf(line, sizeof line,
+                "flyover: %zu observers in %zu set(s), %zu leg(s) (%zu leg-set pair(s) by one hub-relative map, %zu "
+                "per observer), reception step %.4g..%.4g s, %zu hub-relative points (%.2f per observer), %d threads "
+                "(%s kernels), evaluation %.3f s, exposure %.3f s, total %.3f s",
+                observers, sets, legs, mapped_legs, direct_legs, min_time_step_s, max_time_step_s, hub_relative_points,
+                observers > 0 ? static_cast<double>(hub_relative_points) / observers : 0.0, evaluation.threads,
+                evaluation.simd_level.c_str(), evaluation.evaluation_s, exposure_s, total_s);
+  return evaluation.propagation.empty() ? std::string(line) : std::string(line) + "; " + evaluation.propagation;
+}
+
+void RunFlyover(const Case& rc, const RunOptions& options, std::span<ExposureSink* const> sinks,
+                FlyoverSummary* summary, const RunControl& control, const FlyoverOptions& flyover) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!rc.flight) throw std::logic_error("RunFlyover: the case has no [flight]");
+  const Flight& flight = *rc.flight;
+  const std::vector<FlightLeg> legs = flight.Legs();
+  const ThreadScope threads(options.threads);
+  FlyoverSummary fs;
+  fs.legs = legs.size();
+  fs.min_time_step_s = std::numeric_limits<double>::infinity();
+  const std::vector<ObserverSet> sets = RunSets(rc);
+  fs.sets = sets.size();
+  if (!flyover.history.empty()) {
+    std::size_t total = 0;
+    for (const ObserverSet& set : sets) total += set.size();
+    CheckHistoryObservers(flyover.history.observers, total, "--observer");
+  }
+  ConvergenceSummary convergence;
+  std::size_t run_first = 0;
+  for (std::size_t index = 0; index < sets.size(); ++index) {
+    const ObserverSet& set = sets[index];
+    const bool plain = index == 0 && !rc.observers.empty();
+    const std::size_t J = set.size();
+    std::vector<Vec3> positions(J);
+    for (std::size_t j = 0; j < J; ++j) positions[j] = set.Position(j);
+    fs.observers += J;
+
+    std::vector<LegPlan> plans;
+    const auto history_observers = HistoryObservers(flyover.history, run_first, J);
+    for (std::size_t l = 0; l < legs.size(); ++l) {
+      LegPlan plan = Plan(rc, set, positions, legs[l], l + 1 == legs.size(), flyover, true);
+      if (flyover.per_observer && plan.mapped) {
+        // The map's steps, evaluated per observer: the map's check.
+        FlyoverOptions same_steps = flyover;
+        same_steps.max_time_step_s = plan.dt;
+        plan = Plan(rc, set, positions, legs[l], l + 1 == legs.size(), same_steps, false);
+      }
+      (plan.mapped ? fs.mapped_legs : fs.direct_legs) += 1;
+      fs.min_time_step_s = std::min(fs.min_time_step_s, plan.dt);
+      fs.max_time_step_s = std::max(fs.max_time_step_s, plan.dt);
+      const std::size_t P = plan.points.size();
+      plan.ms_a.assign(P, 0.0);
+      plan.ms_z.assign(P, 0.0);
+      fs.hub_relative_points += P;
+      if (!history_observers.empty()) plan.capture.emplace(HistoryPoints(plan, history_observers));
+      if (P > 0) {
+        Case lc = LegCase(rc, legs[l]);
+        lc.observer_sets.push_back(plan.points);
+        MeanSquareCollector collector(plan.ms_a, plan.ms_z, plan.capture ? &*plan.capture : nullptr);
+        Sink* collect[] = {&collector};
+        Summary s;
+        RunControl leg_control;
+        leg_control.scheduler = control.scheduler;
+        try {
+          RunCase(lc, options, collect, &s, leg_control);
+        } catch (const InputError& e) {
+          throw InputError(flight.waypoints_origin + ": flight.waypoints[" + std::to_string(l) + "] -> [" +
+                           std::to_string(l + 1) + "]: the hub-relative points of set " + set.name +
+                           " (positions with the hub at waypoint " + std::to_string(l) + "): " + e.what());
+        }
+        fs.evaluation.evaluation_s += s.evaluation_s;
+        fs.evaluation.threads = s.threads;
+        fs.evaluation.simd_level = s.simd_level;
+        fs.evaluation.propagation = s.propagation;
+        fs.evaluation.options = s.options;
+        MergeConvergence(convergence, s.convergence, options.mode);
+      }
+      plans.push_back(std::move(plan));
+      if (control.progress) control.progress(index, sets.size());
+    }
+
+    // The exposure stage: each observer's history from its own slots.
+    const auto exposure_start = std::chrono::steady_clock::now();
+    std::vector<Exposure> exposures(J);
+    ParallelFor(J, 64, [&](const IndexRange& r) {
+      std::vector<ExposureSample> history;
+      std::vector<double> scratch;
+      for (std::size_t j = r.begin(); j != r.end(); ++j) {
+        history.clear();
+        for (const LegPlan& plan : plans) {
+          for (std::size_t c = 0; c < plan.count[j]; ++c) {
+            const std::size_t n = plan.first_n[j] + c;
+            const std::size_t i = plan.Index(j, n);
+            // Step n holds its mean square over [t_n - dt/2, t_n + dt/2),
+            // cut to the window of arrivals from the leg.
+            const Overlap o = StepOverlap(plan, j, n);
+            history.push_back({o.end, o.length, plan.ms_a[i], plan.ms_z[i]});
+          }
+        }
+        exposures[j] = ComputeExposure(history, scratch);
+      }
+    });
+    for (std::size_t j = 0; j < J; ++j) {
+      if (!std::isfinite(exposures[j].sel_a_db) || !std::isfinite(exposures[j].sel_z_db)) {
+        const auto [who, where] = NameObserver(rc, set, plain, j);
+        throw InputError(where + ": " + who + ": expected sound from the flight (the path passes it), found " +
+                         "no exposure (unloaded rotors, or no emission from the path reaches it)");
+      }
+    }
+    fs.exposure_s += SecondsSince(exposure_start);
+    WriteHistories(rc, plans, history_observers, positions, exposures, flyover.history);
+    for (ExposureSink* sink : sinks) {
+      sink->BeginSet(set, plain);
+      sink->WriteBlock(ExposureBlock{set, plain, 0, run_first, positions, exposures});
+    }
+    run_first += J;
+  }
+  fs.evaluation.convergence = convergence;
+  fs.evaluation.observers = fs.hub_relative_points;
+  fs.evaluation.sets = fs.sets;
+  fs.evaluation.rotors = rc.rotors.size();
+  for (ExposureSink* sink : sinks) sink->Finish(convergence);
+  for (HistorySink* sink : flyover.history.sinks) sink->Finish();
+  fs.total_s = SecondsSince(start);
+  if (summary != nullptr) *summary = fs;
+}
+
+}  // namespace heron

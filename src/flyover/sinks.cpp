@@ -1,0 +1,240 @@
+// The flyover run's outputs: CSV (one row per observer) and HDF5 (per set the
+// exposure metrics on the set's dimensions, the track in the root group;
+// docs/OUTPUT-FORMAT.md, "Flyover files"). Written beside the target and
+// renamed on Finish, as every output.
+
+#include <hdf5.h>
+#include <hdf5_hl.h>
+
+#include <cmath>
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "output/csv/file.hpp"
+#include "output/hdf5/handle.hpp"
+#include "output/hdf5/variables.hpp"
+#include "heron/case/georeference.hpp"
+#include "heron/base/error.hpp"
+#include "heron/flyover/flyover.hpp"
+#include "heron/output/model_scope.hpp"
+#include "heron/base/output_file.hpp"
+#include "heron/output/sinks.hpp"
+
+namespace heron {
+namespace {
+
+constexpr const char* kHeader =
+    "observer,x_m,y_m,z_m,sel_a_db,sel_z_db,lasmax_db,lafmax_db,t_lasmax_s,duration_10db_s\n";
+
+// The metrics in output order, with their dataset names, units and meaning.
+struct Metric {
+  const char* name;
+  const char* units;
+  const char* long_name;
+  double Exposure::*value;
+};
+constexpr Metric kMetrics[] = {
+    {"sel_a", "dB", "A-weighted sound exposure level SEL_A, dB re (20 uPa)^2 s", &Exposure::sel_a_db},
+    {"sel_z", "dB", "unweighted sound exposure level SEL_Z (harmonics 1..K), dB re (20 uPa)^2 s", &Exposure::sel_z_db},
+    {"lasmax", "dB", "maximum A-weighted slow (1 s) time-weighted level LASmax, dB re 20 uPa", &Exposure::lasmax_db},
+    {"lafmax", "dB", "maximum A-weighted fast (0.125 s) time-weighted level LAFmax, dB re 20 uPa", &Exposure::lafmax_db},
+    {"t_lasmax", "s", "reception time of LASmax (hub at the first waypoint at 0 s)", &Exposure::t_lasmax_s},
+    {"duration_10db", "s", "time during which L_AS is within 10 dB of LASmax", &Exposure::duration_10db_s},
+};
+
+}  // namespace
+
+void CheckFlyoverOutputs(const Case& rc, bool report) {
+  if (report) {
+    throw InputError(rc.flight->origin + ": --report: expected a case without [flight] (the report lists "
+                     "the harmonics at observers moving with the hub), found a flyover case; use -o or --csv");
+  }
+}
+
+struct FlyoverCsvSink::State {
+  CsvFile csv;
+  explicit State(const std::string& target) : csv(target, kHeader) {}
+};
+
+FlyoverCsvSink::FlyoverCsvSink(const std::string& path) : state_(std::make_unique<State>(path)) {}
+
+FlyoverCsvSink::~FlyoverCsvSink() = default;
+
+void FlyoverCsvSink::WriteBlock(const ExposureBlock& block) {
+  CsvFile& csv = state_->csv;
+  for (std::size_t j = 0; j < block.positions.size(); ++j) {
+    const Exposure& e = block.exposures[j];
+    for (const Metric& m : kMetrics)
+      if (!std::isfinite(e.*m.value)) csv.Fail("observer " + std::to_string(block.run_first + j + 1) + ": " +
+                                               m.name + " is not finite; non-finite values are never written");
+    const Vec3& x = block.positions[j];
+    // The shortest text that reads back as exactly the same double
+    // (FormatNumber: std::to_chars), as in the snapshot CSV.
+    std::string row = std::to_string(block.run_first + block.first + j + 1);
+    for (double v : {x[0], x[1], x[2], e.sel_a_db, e.sel_z_db, e.lasmax_db, e.lafmax_db, e.t_lasmax_s,
+                     e.duration_10db_s})
+      row += "," + FormatNumber(v);
+    row += "\n";
+    csv.Write(row);
+  }
+}
+
+void FlyoverCsvSink::Finish(const ConvergenceSummary& /*convergence*/) { state_->csv.Commit(); }
+
+struct FlyoverHdf5Sink::State final : CoordinateWriter {
+  std::string target;
+  AtomicOutputFile output;
+  Hdf5Checker check;
+  int compression = kDefaultHdf5Compression;
+  Hdf5Handle file, group;
+  GridScales grid;
+  Hdf5Handle observer_scale;
+  SetShape shape;
+  std::vector<std::string> set_names;
+  const Case* rotor_case = nullptr;
+  explicit State(const std::string& path) : target(path), output(path), check("cannot write " + path, true) {}
+
+  hid_t Ok(hid_t result, const std::string& what) const { return check.Check(result, what); }
+
+  // Every dataset: chunked and deflated as in a snapshot file, no fill.
+  const Hdf5Checker& checker() const override { return check; }
+  Hdf5Handle Create(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const char* units,
+                    const std::string& long_name, bool integer = false) override {
+    return CreateDataset(check, loc, name, dims, units, long_name, DatasetLayout{compression, true, integer, {}});
+  }
+  void Write(hid_t set, const std::vector<hsize_t>& /*dims*/, std::vector<double> values,
+             const std::string& name) override {
+    if (!values.empty()) Ok(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), name);
+  }
+  void Write(hid_t set, const std::vector<hsize_t>& /*dims*/, std::vector<int> values,
+             const std::string& name) override {
+    if (!values.empty()) Ok(H5Dwrite(set, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), name);
+  }
+  void CloseSet() {
+    for (Hdf5Handle* h : {&grid.columns, &grid.rows, &observer_scale, &group}) h->Reset();
+  }
+};
+
+FlyoverHdf5Sink::FlyoverHdf5Sink(const std::string& path, const Case& rc, const RunOptions& options,
+                                 const std::string& history, int compression) {
+  if (compression < 0 || compression > 9) {
+    throw std::invalid_argument("HDF5 compression: expected a deflate level 0..9, found " +
+                                std::to_string(compression));
+  }
+  if (!rc.flight) throw std::logic_error("FlyoverHdf5Sink: the case has no [flight]");
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  state_ = std::make_unique<State>(path);
+  State& s = *state_;
+  s.compression = compression;
+  s.rotor_case = &rc;
+  const Hdf5Handle fapl(s.Ok(H5Pcreate(H5P_FILE_ACCESS), "file properties"), H5Pclose);
+  s.Ok(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "file properties");
+  s.file = Hdf5Handle(s.Ok(H5Fcreate(s.output.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create"),
+                      H5Fclose);
+  const Hdf5Checker& c = s.check;
+  WriteRunAttributes(c, s.file, rc, options.mode, history);
+  c.WriteStringAttribute(s.file, "units", "SI: m, s; levels dB re 20 uPa, exposure levels dB re (20 uPa)^2 s");
+  c.WriteStringAttribute(s.file, "run", "flyover");
+  c.WriteStringAttribute(s.file, "exposure_method",
+                         "quasi-steady: at each reception time the mean square of the harmonics of the hub-relative "
+                         "point, each A-weighted (IEC 61672-1) at its received frequency; emission only while on "
+                         "the path; exponential time weighting sampled exactly");
+  if (const std::string propagation = DescribePropagation(rc, options.free_field); !propagation.empty())
+    c.WriteStringAttribute(s.file, "propagation", propagation);
+  c.WriteDoubleAttribute(s.file, "flight_speed_m_s", {rc.flight->speed});
+  const ModelScope scope = DescribeModelScope(rc, options, options.harmonics);
+  c.WriteStringAttribute(s.file, "observer_frame", scope.observer_frame);
+  c.WriteStringAttribute(s.file, "noise_terms", scope.noise_terms);
+  c.WriteStringAttribute(s.file, "harmonics", scope.harmonics);
+  c.WriteStringAttribute(s.file, "model_scope", scope.Summary());
+  // The track: waypoints (waypoint, xyz) and the times the hub passes them.
+  const std::vector<Vec3>& w = rc.flight->waypoints;
+  const hsize_t n = w.size();
+  std::vector<double> xyz;
+  for (const Vec3& p : w) xyz.insert(xyz.end(), p.begin(), p.end());
+  const std::vector<double> times = WaypointTimes(*rc.flight);
+  Hdf5Handle waypoint = s.Create(s.file, "waypoint", {n}, "1", "waypoint number", true);
+  std::vector<int> numbers(n);
+  std::iota(numbers.begin(), numbers.end(), 1);
+  s.Write(waypoint, {n}, numbers, "waypoint");
+  s.Ok(H5DSset_scale(waypoint, "waypoint"), "waypoint scale");
+  {
+    Hdf5Handle t = s.Create(s.file, "track_time", {n}, "s", "time the hub passes the waypoint");
+    s.Write(t, {n}, times, "track_time");
+    s.Ok(H5DSattach_scale(t, waypoint, 0), "dimension scale of track_time");
+    for (int k = 0; k < 3; ++k) {
+      std::vector<double> column(n);
+      for (hsize_t i = 0; i < n; ++i) column[i] = w[i][k];
+      const std::string name = std::string("track_") + "xyz"[k];
+      Hdf5Handle h = s.Create(s.file, name, {n}, "m", std::string("rotor 1's hub ") + "XYZ"[k] + " at the waypoint, fixed axes");
+      s.Write(h, {n}, column, name);
+      s.Ok(H5DSattach_scale(h, waypoint, 0), "dimension scale of " + name);
+    }
+  }
+}
+
+FlyoverHdf5Sink::~FlyoverHdf5Sink() = default;
+
+void FlyoverHdf5Sink::BeginSet(const ObserverSet& set, bool /*plain*/) {
+  State& s = *state_;
+  s.CloseSet();
+  s.shape = Shape(set);
+  s.set_names.push_back(set.name);
+  s.group = Hdf5Handle(s.Ok(H5Gcreate2(s.file, set.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), set.name),
+                       H5Gclose);
+  s.check.WriteStringAttribute(s.group, "kind", ToString(set.kind));
+  // The coordinates (and map coordinates) of a snapshot file's set.
+  const std::optional<Georeference>& geo = s.rotor_case->georeference;
+  if (s.shape.grid) {
+    s.grid = WriteGridScales(s, s.group, set, geo);
+    s.check.WriteDoubleAttribute(s.group, "height_m", {set.z});
+  } else {
+    s.observer_scale = WriteObserverScale(s, s.group, set);
+  }
+  if (geo) WriteMapCoordinates(s, s.group, set, *geo, s.rotor_case->georeference_origin, s.grid);
+}
+
+void FlyoverHdf5Sink::WriteBlock(const ExposureBlock& block) {
+  State& s = *state_;
+  const bool geo = s.rotor_case->georeference.has_value();
+  // The run hands a set in one block.
+  if (block.first != 0 || block.positions.size() != s.shape.size())
+    throw std::logic_error("FlyoverHdf5Sink: a set arrives in one block");
+  std::vector<hsize_t> dims;
+  for (std::size_t d : s.shape.Dimensions()) dims.push_back(d);
+  std::vector<double> values(block.exposures.size());
+  for (const Metric& m : kMetrics) {
+    for (std::size_t j = 0; j < values.size(); ++j) {
+      values[j] = block.exposures[j].*m.value;
+      if (!std::isfinite(values[j]))
+        throw std::runtime_error("cannot write " + s.target + ": " + block.set.name + " point " +
+                                 std::to_string(j + 1) + ": " + m.name + " is not finite");
+    }
+    Hdf5Handle h = s.Create(s.group, m.name, dims, m.units, m.long_name);
+    s.Write(h, dims, values, m.name);
+    if (s.shape.grid) {
+      s.Ok(H5DSattach_scale(h, s.grid.rows, 0), "dimension scale of " + std::string(m.name));
+      s.Ok(H5DSattach_scale(h, s.grid.columns, 1), "dimension scale of " + std::string(m.name));
+    } else {
+      s.Ok(H5DSattach_scale(h, s.observer_scale, 0), "dimension scale of " + std::string(m.name));
+    }
+    WriteDataCoordinates(s.check, h, s.shape.grid, s.grid.map_axes, geo, "x y z");
+  }
+}
+
+void FlyoverHdf5Sink::Finish(const ConvergenceSummary& convergence) {
+  State& s = *state_;
+  std::string names;
+  for (const std::string& n : s.set_names) names += (names.empty() ? "" : ",") + n;
+  s.check.WriteStringAttribute(s.file, "observer_sets", names);
+  s.check.WriteStringAttribute(s.file, "convergence", convergence.criterion);
+  s.CloseSet();
+  s.Ok(H5Fflush(s.file, H5F_SCOPE_GLOBAL), "flush");
+  s.file.Reset();
+  s.output.Commit();
+}
+
+}  // namespace heron

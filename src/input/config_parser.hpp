@@ -1,0 +1,60 @@
+// The TOML case reader behind ParseConfig (heron/config_reader.hpp): one
+// parser a file, its errors collected and thrown together once the whole
+// file is read. The case, its rotors and its georeference are read in
+// config_reader.cpp; the observer sets in observer_set_reader.cpp.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "heron/input/legacy_units.hpp"
+#include "heron/case/case.hpp"
+#include "input/toml_keys.hpp"
+
+namespace heron {
+
+class ConfigParser : private TomlKeyReader {
+ public:
+  explicit ConfigParser(const std::string& file_name) : TomlKeyReader(file_name) {}
+  Case Parse(const std::string& text);
+
+ private:
+  Rotor ReadRotor(const toml::table& table, int index);
+  void ReadObserverSet(const toml::table& table, int index, Case& rotor_case);
+  void ReadGrid(const toml::table& table, const std::string& path, const Case& rotor_case,
+                ObserverSet& set);
+  void ReadSphere(const toml::table& table, const std::string& path, const Case& rotor_case,
+                  bool hemisphere, ObserverSet& set);
+  // A source sphere in rotor 1's flight-path axes (theta, phi grids).
+  void ReadSourceSphere(const toml::table& table, const std::string& path, const Case& rotor_case,
+                        ObserverSet& set);
+  // An angle grid [first, last, step] in degrees within [lo, hi], in deg.
+  std::optional<std::vector<double>> ReadAngleRange(const toml::table& table, const std::string& path,
+                                                    std::string_view key, double lo, double hi);
+  void ReadPointsFile(const toml::table& table, const std::string& path, ObserverSet& set);
+  // An axis [min, max] with spacing or count, in m.
+  std::optional<std::vector<double>> ReadAxis(const toml::table& table, const std::string& path,
+                                              std::string_view key, int axis, double offset,
+                                              const std::string& unit);
+  void ReadGround(const toml::table& table, Case& rotor_case);
+  void CheckObserversAboveGround(const Case& rotor_case);
+  void ReadGeoreference(const toml::table& table, Case& rotor_case);
+  // [flight] (flight_reader.cpp), after the rotors and observers are read.
+  void ReadFlight(const toml::table& table, Case& rotor_case);
+  // `waypoints` at `path` in m, >= 2, none equal to the one before; the first
+  // snapped onto `join` (the previous leg's end) when within 1 mm of it.
+  std::optional<std::vector<Vec3>> ReadWaypoints(const toml::table& table, const std::string& path,
+                                                 const Vec3* join, const std::string& join_name);
+  // [[flight.leg]] `case`: the leg case's rotors, checked against this case's.
+  std::shared_ptr<const Case> ReadLegCase(const toml::table& table, const std::string& path,
+                                          const Case& rotor_case);
+
+  InputUnits units_;
+};
+
+}  // namespace heron

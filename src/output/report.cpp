@@ -1,0 +1,170 @@
+// The text report, in the spirit of the 1969 print: the case as understood
+// (in SI and in the deck's units, so it can be checked against the cards),
+// then per rotor or group and observer the table k, f, C, S, SPL.
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "heron/source/phase_one.hpp"
+#include "heron/output/sinks.hpp"
+#include "heron/base/units.hpp"
+
+namespace heron {
+namespace {
+
+// printf into the stream: the report is a fixed-column table.
+[[gnu::format(printf, 2, 3)]] void Print(std::ostream& out, const char* format, ...) {
+  char line[512];
+  std::va_list args;
+  va_start(args, format);
+  std::vsnprintf(line, sizeof line, format, args);
+  va_end(args);
+  out << line;
+}
+
+constexpr double kFtPerM = 1.0 / kMetrePerFoot;
+constexpr double kDegPerRad = 1.0 / kRadPerDeg;
+
+void PrintVector(std::ostream& out, const char* name, const Vec3& v, const char* si_unit,
+                 double deck_factor, const char* deck_unit) {
+  Print(out, "  %-28s %11.5g %11.5g %11.5g %-5s  %11.5g %11.5g %11.5g %s\n", name, v[0], v[1], v[2],
+        si_unit, v[0] * deck_factor, v[1] * deck_factor, v[2] * deck_factor, deck_unit);
+}
+
+void PrintScalar(std::ostream& out, const char* name, double si, const char* si_unit,
+                 double deck_factor, const char* deck_unit) {
+  Print(out, "  %-28s %11.5g %-5s  %11.5g %s\n", name, si, si_unit, si * deck_factor, deck_unit);
+}
+
+void PrintGeometry(std::ostream& out, int index, const Rotor& rotor) {
+  Print(out, "\nROTOR %d   (%s)\n", index + 1, rotor.origin.c_str());
+  Print(out, "  %-28s %11s %-5s  %11s\n", "", "SI", "", "deck units");
+  Print(out, "  %-28s %11d\n", "blades B", rotor.num_blades);
+  PrintScalar(out, "radius R", rotor.radius, "m", kFtPerM, "ft");
+  PrintScalar(out, "rotor speed Omega", rotor.omega, "rad/s", 1.0 / kRadPerSecPerRpm, "rpm");
+  PrintScalar(out, "flap hinge offset e_f", rotor.flap_hinge, "m", kFtPerM, "ft");
+  PrintScalar(out, "lag hinge offset e_l", rotor.lag_hinge, "m", kFtPerM, "ft");
+  // The deck gives these angles in radians; degrees are shown to read them.
+  PrintScalar(out, "reference azimuth psi0", rotor.psi0, "rad", kDegPerRad, "deg");
+  PrintScalar(out, "shaft pitch theta0", rotor.theta0, "rad", kDegPerRad, "deg");
+  PrintScalar(out, "shaft roll phi0", rotor.phi0, "rad", kDegPerRad, "deg");
+  PrintScalar(out, "pitch rate theta_dot", rotor.theta_dot, "rad/s", kDegPerRad, "deg/s");
+  PrintScalar(out, "roll rate phi_dot", rotor.phi_dot, "rad/s", kDegPerRad, "deg/s");
+  PrintVector(out, "hub position X, Y, Z (t = 0)", rotor.hub_position, "m", kFtPerM, "ft");
+  PrintVector(out, "hub velocity", rotor.hub_velocity, "m/s", kFtPerM, "ft/s");
+  Print(out, "  %-28s %11.5g Hz\n", "blade-passage frequency", rotor.BladePassageFrequencyHz());
+  Print(out, "  %-28s", "stations r/R");
+  for (const auto& station : rotor.stations) Print(out, " %.4g", station.r_over_R);
+  Print(out, "\n  %-28s M = %d, KSF = %d, KSX = %d, K1 = %d, K2 = %d, IND = %d\n",
+        "1969 discretisation", rotor.heron1.M, rotor.heron1.KSF, rotor.heron1.KSX, rotor.heron1.K1,
+        rotor.heron1.K2, static_cast<int>(rotor.form));
+}
+
+void PrintSpectra(std::ostream& out, const Case& rotor_case, const RotorSpectra& s,
+                  const SourceLevels& levels) {
+  std::ostringstream members;
+  for (std::size_t i = 0; i < s.members.size(); ++i) {
+    members << (i > 0 ? ", " : "") << s.members[i] + 1;
+  }
+  Print(out, "\nROTOR %s   (rotors %s)   blade-passage frequency %.5g Hz\n", s.label.c_str(),
+        members.str().c_str(), s.blade_passage_hz);
+  for (std::size_t j = 0; j < rotor_case.observers.size(); ++j) {
+    const Vec3& x = rotor_case.observers[j].position;
+    const double* hub = &s.retarded_hub[j * 3];
+    Print(out, "\n  OBSERVER %zu   X, Y, Z = %.5g, %.5g, %.5g m   (%.5g, %.5g, %.5g ft)\n", j + 1,
+          x[0], x[1], x[2], x[0] * kFtPerM, x[1] * kFtPerM, x[2] * kFtPerM);
+    Print(out, "  retarded hub X, Y, Z = %.5g, %.5g, %.5g m   (%.5g, %.5g, %.5g ft)   M0 = %.4f\n",
+          hub[0], hub[1], hub[2], hub[0] * kFtPerM, hub[1] * kFtPerM, hub[2] * kFtPerM,
+          s.hub_mach[j]);
+    Print(out, "  %5s %12s %14s %14s %10s\n", "k", "f (Hz)", "C (Pa)", "S (Pa)", "SPL (dB)");
+    for (int k = 1; k <= s.num_harmonics; ++k) {
+      const std::size_t i = j * s.num_harmonics + (k - 1);
+      if (!std::isfinite(levels.spl_db[i])) {  // below the floor (heron/level_floor.hpp)
+        Print(out, "  %5d %12.5g %14s %14s %10s\n", k, s.frequency_hz[i], "-", "-", "no level");
+        continue;
+      }
+      Print(out, "  %5d %12.5g %14.6e %14.6e %10.2f\n", k, s.frequency_hz[i], s.p_cos_pa[i],
+            s.p_sin_pa[i], levels.spl_db[i]);
+    }
+  }
+}
+
+void PrintReport(const Case& rotor_case, const Footprint& footprint, const BlockLevels& levels,
+                 std::ostream& out) {
+  // Checked before the first line, so a bad result never gives half a report.
+  const std::size_t J = rotor_case.observers.size();
+  for (const auto* list : {&footprint.rotors, &footprint.groups}) {
+    for (const RotorSpectra& s : *list) {
+      const std::size_t JK = J * static_cast<std::size_t>(s.num_harmonics);
+      if (s.frequency_hz.size() != JK || s.p_cos_pa.size() != JK || s.p_sin_pa.size() != JK ||
+          s.retarded_hub.size() != J * 3 || s.hub_mach.size() != J) {
+        throw std::runtime_error("report: rotor " + s.label +
+                                 ": spectra do not match the observers");
+      }
+    }
+  }
+  const char* rule =
+      "=============================================================================\n";
+  Print(out, "%sHERON %s   harmonic noise of helicopter rotors (successor of HERON 1, 1969)\n%s",
+        rule, ProgramVersion(), rule);
+  out << rotor_case.title << "\n";
+  Print(out, "case file %s (%s), mode %s\n", rotor_case.source_name.c_str(),
+        rotor_case.source_format.c_str(), ToString(footprint.mode));
+  if (footprint.as_printed) {
+    out << "*** AS PRINTED: THE TWO DEFECTS OF THE 1969 PROGRAM ARE REPRODUCED. ***\n"
+           "*** THESE ARE NOT THE RESULTS OF THE CORRECTED ALGORITHM.           ***\n";
+  }
+  Print(out,
+        "speed of sound c0 = %.6g m/s (%.6g ft/s), density rho0 = %.6g kg/m^3 (%.6g slug/ft^3)\n",
+        rotor_case.c0, rotor_case.c0 * kFtPerM, rotor_case.rho0,
+        rotor_case.rho0 / kKgPerM3PerSlugPerFt3);
+  if (const std::string propagation = DescribePropagation(rotor_case, footprint.free_field); !propagation.empty()) {
+    Print(out, "propagation: %s\n", propagation.c_str());
+  }
+  ModelOptions run;
+  run.mode = footprint.mode;
+  run.terms = footprint.terms;
+  if (const std::string terms = DescribeTerms(rotor_case, run); !terms.empty()) {
+    Print(out, "noise terms: %s (summed per harmonic)\n", terms.c_str());
+  }
+  Print(out, "%zu rotors, %zu observers; SPL in dB re 20 uPa (rms); C, S signed peak Pa\n",
+        rotor_case.rotors.size(), rotor_case.observers.size());
+
+  for (std::size_t i = 0; i < rotor_case.rotors.size(); ++i) {
+    PrintGeometry(out, static_cast<int>(i), rotor_case.rotors[i]);
+  }
+  std::size_t index = 0;
+  for (const auto& s : footprint.rotors) PrintSpectra(out, rotor_case, s, levels.sources[index++]);
+  for (const auto& s : footprint.groups) PrintSpectra(out, rotor_case, s, levels.sources[index++]);
+  Print(out, "\n%sconvergence: %s\n", rule, footprint.convergence.criterion.c_str());
+}
+
+}  // namespace
+
+void WriteReport(const Case& rotor_case, const Footprint& footprint, std::ostream& out) {
+  PrintReport(rotor_case, footprint, ComputeLevels(footprint), out);
+}
+
+ReportSink::ReportSink(const Case& rotor_case, std::ostream& out) : rotor_case_(rotor_case), out_(out) {}
+
+bool ReportSink::Wants(const ObserverSet& /*set*/, bool plain) const { return plain; }
+
+void ReportSink::WriteBlock(const BlockView& block) {
+  points_ = block.spectra;
+  levels_ = block.levels;
+}
+
+void ReportSink::Finish(const ConvergenceSummary& convergence) {
+  if (rotor_case_.observers.empty()) {
+    out_ << "heron: the report lists the plain observer list; this case has only observer sets\n";
+    return;
+  }
+  points_.convergence = convergence;
+  PrintReport(rotor_case_, points_, levels_, out_);
+}
+
+}  // namespace heron

@@ -1,8 +1,0 @@
-#include "heron/sinks.hpp"
-
-namespace heron {
-
-// HERON_VERSION comes from project(VERSION) in CMakeLists.txt.
-const char* ProgramVersion() { return HERON_VERSION; }
-
-}  // namespace heron
