@@ -15,8 +15,6 @@ namespace heron {
 
 namespace {
 
-double Dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 // cos and sin of k theta, k = 1..K, by the angle-addition recurrence,
 // accumulated with weight w into (C, S).
 inline void AccumulateHarmonics(double theta, double w, int K, double* C, double* S) {
@@ -62,18 +60,22 @@ double CompactThicknessPressure(const double r_vec[3], double r, const double v[
   return displaced_mass / (4.0 * kPi) * f1a::ThicknessSum(q, inv_r, D, inv_D, c0) * inv_D2 * inv_D2;
 }
 
-HubRetardation RetardHub(const Rotor& rotor, const Vec3& observer, double c0) {
-  const double* V = rotor.hub_velocity.data();
-  double xbar[3];  // hub minus observer (list item 8)
-  for (int i = 0; i < 3; ++i) xbar[i] = rotor.hub_position[i] - observer[i];
+double HubEmissionDelay(const double xbar[3], const double V[3], double c0) {
   const double S2 = Dot(xbar, xbar);
   const double V2 = Dot(V, V);
   const double QQ = Dot(xbar, V);
   const double QT = c0 * c0 - V2;  // c^2 - V^2 (the listing's C*C+V*V is a typo)
-  HubRetardation h;
   // Item 11, written as S^2 / (sqrt(.) + QQ) where QQ > 0 to avoid cancellation.
   const double root = std::sqrt(QQ * QQ + S2 * QT);
-  h.tau0 = QQ > 0.0 ? S2 / (root + QQ) : (root - QQ) / QT;
+  return QQ > 0.0 ? S2 / (root + QQ) : (root - QQ) / QT;
+}
+
+HubRetardation RetardHub(const Rotor& rotor, const Vec3& observer, double c0) {
+  const double* V = rotor.hub_velocity.data();
+  double xbar[3];  // hub minus observer (list item 8)
+  for (int i = 0; i < 3; ++i) xbar[i] = rotor.hub_position[i] - observer[i];
+  HubRetardation h;
+  h.tau0 = HubEmissionDelay(xbar, V, c0);
   double toward[3];
   for (int i = 0; i < 3; ++i) {
     h.retarded_hub[i] = rotor.hub_position[i] - V[i] * h.tau0;  // item 14

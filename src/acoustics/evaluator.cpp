@@ -76,6 +76,8 @@ EvaluatorScratch::EvaluatorScratch(int max_harmonics, int max_history) {
   S.resize(max_harmonics);
   C2.resize(max_harmonics);
   S2.resize(max_harmonics);
+  frequency.resize(max_harmonics);
+  absorbed.resize(max_harmonics);
   history.resize(max_history);
   scratch.resize(SourceTimeScratchSize(max_harmonics));
 }
@@ -146,12 +148,6 @@ double Absorbed(const std::optional<Air>& air, double frequency_hz, double d) {
   return std::pow(10.0, -AbsorptionDbPerM(frequency_hz, *air) * d / 20.0);
 }
 
-double Distance(const Vec3& a, const double (&b)[3]) {
-  double d2 = 0.0;
-  for (int i = 0; i < 3; ++i) d2 += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(d2);
-}
-
 void Merge(KernelDiagnostics& into, const KernelDiagnostics& other) {
   if (other.min_doppler < into.min_doppler) {
     into.min_doppler = other.min_doppler;
@@ -168,28 +164,47 @@ void Merge(KernelDiagnostics& into, const KernelDiagnostics& other) {
   }
 }
 
+// The path from the hub at emission to a point (the observer, or its image
+// in the ground): the hub's retardation, the Mach number toward the point
+// (the 1969 program's for --as-printed), the path's length, and per
+// harmonic k = 1..K the frequency the point hears, f_k = k f_B / (1 - M0),
+// and the factor absorption leaves along the path (w.frequency, w.absorbed).
+struct Path {
+  HubRetardation hub;
+  double mach = 0.0;
+  double length = 0.0;
+};
+
+Path PathHarmonics(const Rotor& rotor, const Vec3& point, const Case& rc, const PhaseOne& phase_one, int K,
+                   double blade_passage_hz, EvaluatorScratch& w) {
+  Path path;
+  path.hub = RetardHub(rotor, point, rc.c0);
+  path.mach = phase_one.options.as_printed ? path.hub.mach_1969 : path.hub.mach;
+  path.length = Distance(point.data(), path.hub.retarded_hub);
+  for (int k = 0; k < K; ++k) {
+    w.frequency[k] = (k + 1) * blade_passage_hz / (1.0 - path.mach);
+    w.absorbed[k] = Absorbed(phase_one.air, w.frequency[k], path.length);
+  }
+  return path;
+}
+
 }  // namespace
 
 ObserverOutcome EvaluateRotorAtObserver(const Case& rc, const PhaseOne& phase_one, int h, const Vec3& x0,
                                         std::size_t j, EvaluatorScratch& w, RotorSpectra& spec) {
-  const ModelOptions& options = phase_one.options;
   const Rotor& rotor = rc.rotors[h];
   const int K = phase_one.rotors[h].num_harmonics;
   ObserverOutcome out = Harmonics(rc, phase_one, h, x0, w);
-  const HubRetardation hub = RetardHub(rotor, x0, rc.c0);
-  const double m0 = options.as_printed ? hub.mach_1969 : hub.mach;
   // Absorption along the path from the hub at emission to the observer, at
-  // the frequency the observer hears.
-  const double d = Distance(x0, hub.retarded_hub);
+  // the frequency the observer hears (a factor of exactly 1 without air).
+  const Path direct = PathHarmonics(rotor, x0, rc, phase_one, K, spec.blade_passage_hz, w);
   for (int k = 0; k < K; ++k) {
-    const double f = (k + 1) * spec.blade_passage_hz / (1.0 - m0);
-    const double a = Absorbed(phase_one.air, f, d);
-    spec.p_cos_pa[j * K + k] = phase_one.air ? w.C[k] * a : w.C[k];
-    spec.p_sin_pa[j * K + k] = phase_one.air ? w.S[k] * a : w.S[k];
-    spec.frequency_hz[j * K + k] = f;
+    spec.p_cos_pa[j * K + k] = w.C[k] * w.absorbed[k];
+    spec.p_sin_pa[j * K + k] = w.S[k] * w.absorbed[k];
+    spec.frequency_hz[j * K + k] = w.frequency[k];
   }
-  for (int i = 0; i < 3; ++i) spec.retarded_hub[j * 3 + i] = hub.retarded_hub[i];
-  spec.hub_mach[j] = m0;
+  for (int i = 0; i < 3; ++i) spec.retarded_hub[j * 3 + i] = direct.hub.retarded_hub[i];
+  spec.hub_mach[j] = direct.mach;
   if (phase_one.ground) {
     // The reflected wave: the field at the observer's mirror image in the
     // ground plane, by the same kernel (its own emission times, Doppler
@@ -201,16 +216,15 @@ ObserverOutcome EvaluateRotorAtObserver(const Case& rc, const PhaseOne& phase_on
     Merge(out.diagnostics, reflected.diagnostics);
     out.samples = std::max(out.samples, reflected.samples);
     out.change_db = std::max(out.change_db, reflected.change_db);
-    const HubRetardation image_hub = RetardHub(rotor, image, rc.c0);
-    const double image_m0 = options.as_printed ? image_hub.mach_1969 : image_hub.mach;
-    const double image_d = Distance(image, image_hub.retarded_hub);
+    const Path image_path = PathHarmonics(rotor, image, rc, phase_one, K, spec.blade_passage_hz, w);
+    const double image_d = image_path.length;
     const Ground& ground = *phase_one.ground;
     // The image ray's incidence: cos(theta) = (h_s + h_r) / R2, h_s the
     // height of the hub at emission, h_r the observer's, above the plane.
-    const double cos_theta = (image_hub.retarded_hub[2] - ground.height + x0[2] - ground.height) / image_d;
+    const double cos_theta = (image_path.hub.retarded_hub[2] - ground.height + x0[2] - ground.height) / image_d;
     for (int k = 0; k < K; ++k) {
-      const double f = (k + 1) * spec.blade_passage_hz / (1.0 - image_m0);
-      const double a = Absorbed(phase_one.air, f, image_d);
+      const double f = w.frequency[k];
+      const double a = w.absorbed[k];
       if (ground.rigid()) {  // Q = 1
         spec.p_cos_pa[j * K + k] += a * w.C[k];
         spec.p_sin_pa[j * K + k] += a * w.S[k];

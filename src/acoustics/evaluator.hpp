@@ -28,6 +28,7 @@ struct ObserverOutcome {
 struct EvaluatorScratch {
   EvaluatorScratch(int max_harmonics, int max_history);
   std::vector<double> C, S, C2, S2, history, scratch, nodes, weights;
+  std::vector<double> frequency, absorbed;  // per harmonic along one path (PathHarmonics)
 };
 
 // Rotor h of the case at x0 (m, fixed axes): its harmonics, frequencies,

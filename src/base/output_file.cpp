@@ -174,6 +174,10 @@ extern "C" void CleanupAndExit(int sig) {
 
 }  // namespace
 
+void ThrowCannotWrite(const std::string& target, const std::string& reason) {
+  throw std::runtime_error("cannot write " + target + ": " + reason);
+}
+
 AtomicOutputFile::AtomicOutputFile(std::string target) : target_(std::move(target)) {
   temp_ = target_ + ".tmp." + std::to_string(::getpid()) + "." +
           std::to_string(g_sequence.fetch_add(1));

@@ -90,6 +90,8 @@ std::vector<ObserverSet> RunSets(const Case& rotor_case) {
   return sets;
 }
 
+bool IsPlainSet(const Case& rotor_case, std::size_t index) { return index == 0 && !rotor_case.observers.empty(); }
+
 std::pair<std::string, std::string> NameObserver(const Case& rc, const ObserverSet& set,
                                                  bool plain, std::size_t i) {
   if (plain) {

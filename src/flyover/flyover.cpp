@@ -26,27 +26,15 @@
 #include <optional>
 #include <string>
 
+#include "heron/base/clock.hpp"
 #include "heron/base/error.hpp"
+#include "heron/levels/mean_square.hpp"
 #include "heron/source/kinematics.hpp"
 #include "heron/base/units.hpp"
 #include "base/parallel_for.hpp"
 
 namespace heron {
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double Distance(const Vec3& a, const Vec3& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
-
-// Mean square (Pa^2) of a level in dB re 20 uPa; no level: none.
-double MeanSquare(double level_db) {
-  const double p0 = kReferencePressurePa;
-  return std::isfinite(level_db) ? p0 * p0 * std::pow(10.0, level_db / 10.0) : 0.0;
-}
 
 // Takes the levels stage's totals (independent sources by energy, each
 // harmonic A-weighted at its own received frequency) as mean squares.
@@ -57,8 +45,8 @@ class MeanSquareCollector final : public Sink {
   void WriteBlock(const BlockView& block) override {
     if (capture_ != nullptr) capture_->Take(block);
     for (std::size_t j = 0; j < block.positions.size(); ++j) {
-      a_[block.first + j] = MeanSquare(block.levels.total_dba_db[j]);
-      z_[block.first + j] = MeanSquare(block.levels.total_oaspl_db[j]);
+      a_[block.first + j] = MeanSquareFromLevel(block.levels.total_dba_db[j]);
+      z_[block.first + j] = MeanSquareFromLevel(block.levels.total_oaspl_db[j]);
     }
   }
   void Finish(const ConvergenceSummary&) override {}
@@ -355,7 +343,7 @@ void RunFlyover(const Case& rc, const RunOptions& options, std::span<ExposureSin
   std::size_t run_first = 0;
   for (std::size_t index = 0; index < sets.size(); ++index) {
     const ObserverSet& set = sets[index];
-    const bool plain = index == 0 && !rc.observers.empty();
+    const bool plain = IsPlainSet(rc, index);
     const std::size_t J = set.size();
     std::vector<Vec3> positions(J);
     for (std::size_t j = 0; j < J; ++j) positions[j] = set.Position(j);

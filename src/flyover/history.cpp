@@ -14,22 +14,12 @@
 
 #include "heron/base/error.hpp"
 #include "heron/base/output_file.hpp"
+#include "heron/acoustics/acoustics.hpp"
 #include "heron/base/units.hpp"
+#include "heron/levels/mean_square.hpp"
 
 namespace heron {
 namespace {
-
-[[noreturn]] void Fail(const std::string& path, const std::string& reason) {
-  throw std::runtime_error("cannot write " + path + ": " + reason);
-}
-
-double Dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-// 10 lg(y / p0^2), -infinity for none.
-double LevelOf(double mean_square) {
-  const double p0 = kReferencePressurePa;
-  return mean_square > 0.0 ? 10.0 * std::log10(mean_square / (p0 * p0)) : -std::numeric_limits<double>::infinity();
-}
 
 // A level or, for none, an empty field (non-finite values are never written).
 void AppendLevel(std::string& row, double level_db) {
@@ -107,23 +97,19 @@ void HarmonicCapture::Fill(std::size_t point, HistoryStep& step) const {
 Vec3 EmittingHub(const FlightLeg& leg, const Vec3& x_o, double t, double c0) {
   const Vec3 hub = leg.Position(t);
   const Vec3& V = leg.velocity;
-  const Vec3 r{x_o[0] - hub[0], x_o[1] - hub[1], x_o[2] - hub[2]};
-  const double rv = Dot(r, V), a = c0 * c0 - Dot(V, V);
-  // The root with s >= 0 (a > 0: the hub is subsonic).
-  const double s = (rv + std::sqrt(rv * rv + a * Dot(r, r))) / a;
+  const Vec3 xbar{hub[0] - x_o[0], hub[1] - x_o[1], hub[2] - x_o[2]};
+  const double s = HubEmissionDelay(xbar.data(), V.data(), c0);
   return {hub[0] - V[0] * s, hub[1] - V[1] * s, hub[2] - V[2] * s};
 }
 
 void TimeWeightedLevels(const ObserverHistory& history, std::vector<double>& las_db, std::vector<double>& laf_db) {
   las_db.clear();
   laf_db.clear();
-  double y_s = 0.0, y_f = 0.0;
+  TimeWeightedMeanSquares y;
   for (const HistoryStep& step : history.steps) {
-    const ExposureSample& h = step.sample;
-    y_s = TimeWeightingStep(y_s, h.ms_a, std::exp(-h.dt / kTauSlow));
-    y_f = TimeWeightingStep(y_f, h.ms_a, std::exp(-h.dt / kTauFast));
-    las_db.push_back(LevelOf(y_s));
-    laf_db.push_back(LevelOf(y_f));
+    y.Step(step.sample);
+    las_db.push_back(LevelFromMeanSquare(y.slow));
+    laf_db.push_back(LevelFromMeanSquare(y.fast));
   }
 }
 
@@ -137,13 +123,13 @@ struct FlyoverHistoryCsvSink::State {
     if (f != nullptr) std::fclose(f);
   }
   void Put(const std::string& text) {
-    if (std::fputs(text.c_str(), f) < 0) Fail(path, std::strerror(errno));
+    if (std::fputs(text.c_str(), f) < 0) ThrowCannotWrite(path, std::strerror(errno));
   }
 };
 
 FlyoverHistoryCsvSink::FlyoverHistoryCsvSink(const std::string& path) : state_(std::make_unique<State>(path)) {
   state_->f = std::fopen(state_->out.temp_path().c_str(), "w");
-  if (state_->f == nullptr) Fail(path, std::strerror(errno));
+  if (state_->f == nullptr) ThrowCannotWrite(path, std::strerror(errno));
 }
 
 FlyoverHistoryCsvSink::~FlyoverHistoryCsvSink() = default;
@@ -178,13 +164,13 @@ void FlyoverHistoryCsvSink::Write(const ObserverHistory& history) {
     std::string row = std::to_string(history.observer);
     for (double v : {step.t_s, step.sample.t_end, step.sample.dt, step.hub[0], step.hub[1], step.hub[2]})
       row += "," + FormatNumber(v);
-    AppendLevel(row, LevelOf(step.sample.ms_a));
+    AppendLevel(row, LevelFromMeanSquare(step.sample.ms_a));
     AppendLevel(row, las[i]);
     AppendLevel(row, laf[i]);
     for (std::size_t c = 0; c < n; ++c) {
       AppendLevel(row, step.spl_db[c]);
       if (!std::isfinite(step.frequency_hz[c])) {
-        Fail(s.path, "observer " + std::to_string(history.observer) + ": a received frequency is not finite");
+        ThrowCannotWrite(s.path, "observer " + std::to_string(history.observer) + ": a received frequency is not finite");
       }
       row += "," + FormatNumber(step.frequency_hz[c]);
     }
@@ -194,10 +180,10 @@ void FlyoverHistoryCsvSink::Write(const ObserverHistory& history) {
 
 void FlyoverHistoryCsvSink::Finish() {
   State& s = *state_;
-  if (std::fflush(s.f) != 0 || std::ferror(s.f) != 0) Fail(s.path, std::strerror(errno));
+  if (std::fflush(s.f) != 0 || std::ferror(s.f) != 0) ThrowCannotWrite(s.path, std::strerror(errno));
   const int closed = std::fclose(s.f);
   s.f = nullptr;
-  if (closed != 0) Fail(s.path, std::strerror(errno));
+  if (closed != 0) ThrowCannotWrite(s.path, std::strerror(errno));
   s.out.Commit();
 }
 

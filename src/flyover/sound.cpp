@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "heron/base/units.hpp"
+#include "heron/levels/mean_square.hpp"
 #include "base/parallel_for.hpp"
 
 namespace heron {
@@ -71,7 +72,7 @@ FlyoverSound SynthesiseFlyover(const ObserverHistory& history, double sample_rat
     if (i > 0 && !(x[i] > x[i - 1])) throw std::logic_error("SynthesiseFlyover: steps out of time order");
     if (steps[i].sample.ms_a > steps[loudest].sample.ms_a) loudest = i;
   }
-  const double two_pi = 2.0 * std::numbers::pi, p0 = kReferencePressurePa;
+  const double two_pi = 2.0 * std::numbers::pi;
   const double nyquist = 0.5 * sample_rate_hz;
   const std::size_t C = history.sources.size() * static_cast<std::size_t>(history.harmonics);
   std::vector<Channel> channels;
@@ -83,7 +84,7 @@ FlyoverSound SynthesiseFlyover(const ObserverHistory& history, double sample_rat
     double f_max = 0.0, ms_max = 0.0;
     for (std::size_t i = 0; i < I; ++i) {
       const double L = steps[i].spl_db[c];
-      ch.ms[i] = std::isfinite(L) ? p0 * p0 * std::pow(10.0, L / 10.0) : 0.0;
+      ch.ms[i] = MeanSquareFromLevel(L);
       ch.f[i] = steps[i].frequency_hz[c];
       f_max = std::max(f_max, ch.f[i]);
       ms_max = std::max(ms_max, ch.ms[i]);

@@ -20,10 +20,6 @@
 namespace heron {
 namespace {
 
-[[noreturn]] void Fail(const std::string& path, const std::string& reason) {
-  throw std::runtime_error("cannot write " + path + ": " + reason);
-}
-
 // The libsndfile functions the writer calls, from the shared library of
 // Debian's libsndfile1 (the ABI of <sndfile.h>, soname 1).
 struct Sndfile {
@@ -82,7 +78,7 @@ void FlyoverWavSink::Write(const ObserverHistory& history) {
   s.written = true;
   const FlyoverSound sound = SynthesiseFlyover(history, kWavSampleRateHz);
   if (!(sound.peak_pa > 0.0) || !std::isfinite(sound.peak_pa)) {
-    Fail(s.path, "observer " + std::to_string(history.observer) + ": no sound to write (peak " +
+    ThrowCannotWrite(s.path, "observer " + std::to_string(history.observer) + ": no sound to write (peak " +
                      FormatNumber(sound.peak_pa) + " Pa)");
   }
   const double calibration = sound.peak_pa / kWavPeakFullScale;  // Pa per full-scale unit
@@ -90,13 +86,13 @@ void FlyoverWavSink::Write(const ObserverHistory& history) {
   for (std::size_t n = 0; n < samples.size(); ++n) samples[n] = static_cast<float>(sound.pressure_pa[n] / calibration);
 
   const Sndfile& sf = LoadSndfile();
-  if (!sf.problem.empty()) Fail(s.path, sf.problem);
+  if (!sf.problem.empty()) ThrowCannotWrite(s.path, sf.problem);
   SF_INFO info{};
   info.samplerate = static_cast<int>(kWavSampleRateHz);
   info.channels = 1;
   info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT;
   SNDFILE* f = sf.open(s.out.temp_path().c_str(), SFM_WRITE, &info);
-  if (f == nullptr) Fail(s.path, sf.strerror(nullptr));
+  if (f == nullptr) ThrowCannotWrite(s.path, sf.strerror(nullptr));
   const Vec3& x = history.position;
   const std::string comment =
       "heron flyover sound; observer=" + std::to_string(history.observer) + "; x_m=" + FormatNumber(x[0]) +
@@ -111,7 +107,7 @@ void FlyoverWavSink::Write(const ObserverHistory& history) {
   const sf_count_t wrote = tagged ? sf.write_float(f, samples.data(), static_cast<sf_count_t>(samples.size())) : 0;
   const std::string error = sf.strerror(f);
   const int closed = sf.close(f);
-  if (!tagged || wrote != static_cast<sf_count_t>(samples.size()) || closed != 0) Fail(s.path, error);
+  if (!tagged || wrote != static_cast<sf_count_t>(samples.size()) || closed != 0) ThrowCannotWrite(s.path, error);
 
   char line[512];
   std::snprintf(line, sizeof line,
@@ -126,7 +122,7 @@ void FlyoverWavSink::Write(const ObserverHistory& history) {
 }
 
 void FlyoverWavSink::Finish() {
-  if (!state_->written) Fail(state_->path, "no observer's history was written");
+  if (!state_->written) ThrowCannotWrite(state_->path, "no observer's history was written");
   state_->out.Commit();
 }
 

@@ -287,7 +287,7 @@ void ConfigParser::ReadFlight(const toml::table& table, Case& rotor_case) {
   for (std::size_t l = 0; l < legs.size(); ++l) {
     for (std::size_t si = 0; si < sets.size(); ++si) {
       const ObserverSet& set = sets[si];
-      const bool plain = si == 0 && !rotor_case.observers.empty();
+      const bool plain = IsPlainSet(rotor_case, si);
       double closest = std::numeric_limits<double>::infinity();
       std::size_t which = 0;
       for (std::size_t i = 0; i < set.size(); ++i) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "heron/base/units.hpp"
+#include "heron/levels/mean_square.hpp"
 #include "base/parallel_for.hpp"
 
 namespace heron {
@@ -34,8 +35,8 @@ double AWeightingDb(double f) {
 
 double EnergySumDb(std::span<const double> levels_db) {
   double sum = 0.0;
-  for (double l : levels_db) sum += std::pow(10.0, l / 10.0);
-  return sum > 0.0 ? 10.0 * std::log10(sum) : -std::numeric_limits<double>::infinity();
+  for (double l : levels_db) sum += PowerRatio(l);
+  return LevelOfPowerRatio(sum);
 }
 
 double OverallLevelDb(std::span<const double> spl_db) { return EnergySumDb(spl_db); }
@@ -43,9 +44,9 @@ double OverallLevelDb(std::span<const double> spl_db) { return EnergySumDb(spl_d
 double AWeightedLevelDb(std::span<const double> spl_db, std::span<const double> frequency_hz) {
   double sum = 0.0;
   for (std::size_t k = 0; k < spl_db.size(); ++k) {
-    sum += std::pow(10.0, (spl_db[k] + AWeightingDb(frequency_hz[k])) / 10.0);
+    sum += PowerRatio(spl_db[k] + AWeightingDb(frequency_hz[k]));
   }
-  return sum > 0.0 ? 10.0 * std::log10(sum) : -std::numeric_limits<double>::infinity();
+  return LevelOfPowerRatio(sum);
 }
 
 namespace {
@@ -116,11 +117,11 @@ void ComputeLevels(const Footprint& block, BlockLevels& out) {
         SourceLevels& l = out.sources[i];
         LevelsAt(*sources[i], j, l, levels, freqs);
         if (!l.independent || !std::isfinite(l.oaspl_db[j])) continue;
-        total_oa += std::pow(10.0, l.oaspl_db[j] / 10.0);
-        total_da += std::pow(10.0, l.dba_db[j] / 10.0);
+        total_oa += PowerRatio(l.oaspl_db[j]);
+        total_da += PowerRatio(l.dba_db[j]);
       }
-      out.total_oaspl_db[j] = total_oa > 0 ? 10.0 * std::log10(total_oa) : kNone;
-      out.total_dba_db[j] = total_da > 0 ? 10.0 * std::log10(total_da) : kNone;
+      out.total_oaspl_db[j] = LevelOfPowerRatio(total_oa);
+      out.total_dba_db[j] = LevelOfPowerRatio(total_da);
     }
   };
   ParallelFor(J, 1024, range_levels);

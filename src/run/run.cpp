@@ -6,20 +6,13 @@
 #include <string>
 
 #include "heron/acoustics/acoustics.hpp"
+#include "heron/base/clock.hpp"
 #include "heron/base/error.hpp"
 #include "heron/levels/levels.hpp"
 #include "source/phase_one_tables.hpp"
 #include "base/test_hold.hpp"
 
 namespace heron {
-namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
-
 std::string Counted(std::size_t n, const char* noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }
@@ -93,7 +86,7 @@ void RunCase(const Case& rc, const RunOptions& options, std::span<Sink* const> s
   BlockLevels levels;  // reused block after block
   for (std::size_t index = 0; index < sets.size(); ++index) {
     const ObserverSet& set = sets[index];
-    const bool plain = index == 0 && !rc.observers.empty();
+    const bool plain = IsPlainSet(rc, index);
     scheduler.BeginSet(rc, *phase_one, set, plain);
     for (Sink* sink : sinks)
       if (sink->Wants(set, plain)) sink->BeginSet(set, plain);

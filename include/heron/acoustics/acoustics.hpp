@@ -68,6 +68,11 @@ struct HubRetardation {
 };
 HubRetardation RetardHub(const Rotor& rotor, const Vec3& observer, double c0);
 
+// tau0 >= 0 with |xbar + V tau0| = c0 tau0: how long before reception a hub
+// moving at V (subsonic) emitted what reaches an observer at hub - xbar now
+// (list item 11, the quadratic's root written without cancellation).
+double HubEmissionDelay(const double xbar[3], const double V[3], double c0);
+
 // Exact mode, source-time dominant (periodic rotors only). With the observer
 // moving with the hub, c (t - tau) = |X_0'(t) - y(tau)| is a quadratic in t
 // for each tabulated source time, solved in closed form, and

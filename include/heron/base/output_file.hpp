@@ -20,6 +20,10 @@
 
 namespace heron {
 
+// Throws std::runtime_error("cannot write TARGET: REASON"), the one form of
+// every output's failure.
+[[noreturn]] void ThrowCannotWrite(const std::string& target, const std::string& reason);
+
 class AtomicOutputFile {
  public:
   // Creates the empty temporary file `<target>.tmp.<pid>.<n>` in the

@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-namespace heron {
+#include "heron/base/vec3.hpp"
 
-using Vec3 = std::array<double, 3>;
+namespace heron {
 
 struct Observer {
   Vec3 position{};      // nominal position X_0, Y_0, Z_0 in fixed axes, m
@@ -97,6 +97,10 @@ ObserverSet PointsSet(const Case& rotor_case);
 // The sets a run evaluates, in order: the plain list ("points", if the case
 // has one), then the case's observer sets.
 std::vector<ObserverSet> RunSets(const Case& rotor_case);
+
+// Whether RunSets(rotor_case)[index] is the plain list: the first set, when
+// the case has one.
+bool IsPlainSet(const Case& rotor_case, std::size_t index);
 
 // Observer i of a set as error messages name it: {who, where}. `plain`: the
 // set is the case's own observer list (named "observer N", at its card or

@@ -4,6 +4,7 @@
 // L_AS and L_AF, the time of LASmax and the 10 dB-down duration of L_AS.
 #pragma once
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -34,6 +35,17 @@ struct Exposure {
 // over a step of length dt with the mean square held at ms, exactly:
 // y_n = a y_{n-1} + (1 - a) ms with a = e^{-dt/tau}.
 inline double TimeWeightingStep(double y_previous, double ms, double a) { return a * y_previous + (1.0 - a) * ms; }
+
+// The slow (S) and fast (F) A-weighted exponential averages, y_S and y_F
+// (Pa^2), run together step by step from 0 before the first step.
+struct TimeWeightedMeanSquares {
+  double slow = 0.0;
+  double fast = 0.0;
+  void Step(const ExposureSample& h) {
+    slow = TimeWeightingStep(slow, h.ms_a, std::exp(-h.dt / kTauSlow));
+    fast = TimeWeightingStep(fast, h.ms_a, std::exp(-h.dt / kTauFast));
+  }
+};
 
 // The metrics of a history, in time order (steps may have different dt; y
 // starts at 0 before the first). `s_history` is scratch (it receives y_S per

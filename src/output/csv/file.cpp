@@ -19,7 +19,7 @@ CsvFile::~CsvFile() {
 }
 
 void CsvFile::Fail(const std::string& reason) const {
-  throw std::runtime_error("cannot write " + path_ + ": " + reason);
+  ThrowCannotWrite(path_, reason);
 }
 
 void CsvFile::Check(bool ok) const {
