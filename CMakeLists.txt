@@ -13,6 +13,8 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_CXX_EXTENSIONS OFF)
 
+# Eigen is required and linked: the blade-loads stage's trim (Newton steps
+# on the controls) is written with it. Nothing calls it yet.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 # FindHDF5's C component probes the library with a C compile.

@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # Debian nlohmann-json3-dev: the tests' JSON reader
 include(GoogleTest)
 # The test programs find the GIS module (libheron_gis.so, built in the top of
 # the build tree) where heron finds it: beside themselves (src/case/gis_module_loader.cpp).
@@ -16,14 +17,15 @@ add_custom_target(heron_gis_beside_tests ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}
 # tests/data/bad/ becomes a test without relinking cli_test.
 function(heron_add_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE heron::core heron_warnings GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE heron::core heron_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE HERON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${label})
 endfunction()
 
 # The test sources by label (unit, physics, e2e), each one gtest executable
-# named after its file; a listed file that does not exist is skipped.
+# named after its file; a listed file that does not exist stops the
+# configuration, so that a test cannot vanish unnoticed.
 set(HERON_UNIT_TESTS
   unit/deck_reader_test.cpp
   unit/config_reader_test.cpp
@@ -67,10 +69,11 @@ set(HERON_E2E_TESTS
 foreach(label unit physics e2e)
   string(TOUPPER ${label} upper)
   foreach(file IN LISTS HERON_${upper}_TESTS)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
-      get_filename_component(stem ${file} NAME_WE)
-      heron_add_test(${stem} ${label} ${file})
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+      message(FATAL_ERROR "tests/CMakeLists.txt lists tests/${file} (HERON_${upper}_TESTS), which does not exist")
     endif()
+    get_filename_component(stem ${file} NAME_WE)
+    heron_add_test(${stem} ${label} ${file})
   endforeach()
 endforeach()
 

@@ -24,6 +24,8 @@
 //   independent solution of the retarded hub.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -43,129 +45,14 @@
 namespace heron::physics_test {
 namespace {
 
-// ---- A minimal JSON reader: objects, arrays, strings, numbers, literals. ----
-struct Json {
-  enum class Type { kNull, kBool, kNumber, kString, kArray, kObject } type = Type::kNull;
-  double number = 0.0;
-  bool boolean = false;
-  std::string text;
-  std::vector<Json> items;
-  std::map<std::string, Json> members;
-
-  const Json& operator[](const std::string& key) const {
-    const auto it = members.find(key);
-    if (type != Type::kObject || it == members.end())
-      throw std::runtime_error("JSON: missing key \"" + key + "\"");
-    return it->second;
-  }
-  const Json& operator[](std::size_t i) const {
-    if (type != Type::kArray || i >= items.size()) throw std::runtime_error("JSON: bad index");
-    return items[i];
-  }
-  double Number() const {
-    if (type != Type::kNumber) throw std::runtime_error("JSON: not a number");
-    return number;
-  }
-};
-
-class JsonParser {
- public:
-  explicit JsonParser(const std::string& text) : s_(text) {}
-  Json Parse() {
-    Json v = Value();
-    Skip();
-    if (i_ != s_.size()) Fail("trailing characters");
-    return v;
-  }
-
- private:
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw std::runtime_error("JSON at offset " + std::to_string(i_) + ": " + what);
-  }
-  void Skip() {
-    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
-  }
-  bool Eat(char c) {
-    Skip();
-    if (i_ < s_.size() && s_[i_] == c) { ++i_; return true; }
-    return false;
-  }
-  void Expect(char c) { if (!Eat(c)) Fail(std::string("expected '") + c + "'"); }
-  std::string String() {
-    Expect('"');
-    std::string out;
-    while (i_ < s_.size() && s_[i_] != '"') {
-      char c = s_[i_++];
-      if (c == '\\') {
-        if (i_ >= s_.size()) Fail("bad escape");
-        const char e = s_[i_++];
-        switch (e) {
-          case 'n': c = '\n'; break;
-          case 't': c = '\t'; break;
-          case 'u': i_ += 4; c = '?'; break;  // not needed for this file
-          default: c = e;
-        }
-      }
-      out += c;
-    }
-    Expect('"');
-    return out;
-  }
-  Json Value() {
-    Skip();
-    if (i_ >= s_.size()) Fail("unexpected end");
-    Json v;
-    const char c = s_[i_];
-    if (c == '{') {
-      v.type = Json::Type::kObject;
-      ++i_;
-      if (Eat('}')) return v;
-      do {
-        Skip();
-        const std::string key = String();
-        Expect(':');
-        v.members[key] = Value();
-      } while (Eat(','));
-      Expect('}');
-    } else if (c == '[') {
-      v.type = Json::Type::kArray;
-      ++i_;
-      if (Eat(']')) return v;
-      do v.items.push_back(Value());
-      while (Eat(','));
-      Expect(']');
-    } else if (c == '"') {
-      v.type = Json::Type::kString;
-      v.text = String();
-    } else if (s_.compare(i_, 4, "true") == 0 || s_.compare(i_, 5, "false") == 0) {
-      v.type = Json::Type::kBool;
-      v.boolean = s_[i_] == 't';
-      i_ += v.boolean ? 4 : 5;
-    } else if (s_.compare(i_, 4, "null") == 0) {
-      i_ += 4;
-    } else {
-      std::size_t used = 0;
-      try {
-        v.number = std::stod(s_.substr(i_, 40), &used);
-      } catch (const std::exception&) {
-        Fail("expected a value");
-      }
-      v.type = Json::Type::kNumber;
-      i_ += used;
-    }
-    return v;
-  }
-
-  const std::string& s_;
-  std::size_t i_ = 0;
-};
+// The print as JSON (nlohmann-json); .at() so that a missing key or index is
+// an exception naming it, not undefined behaviour.
+using Json = nlohmann::json;
 
 Json ReadPublished() {
   std::ifstream in(DataPath("h151.published.json"));
   if (!in) throw std::runtime_error("cannot open " + DataPath("h151.published.json"));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return JsonParser(buffer.str()).Parse();
+  return Json::parse(in);
 }
 
 // ---- The sample. ----
@@ -182,7 +69,7 @@ struct Fixture : ::testing::Test {
   void SetUp() override {
     published = ReadPublished();
     rc = ReadDeck(DataPath("h151.deck"));
-    ASSERT_EQ(rc.observers.size(), published["observers"].items.size())
+    ASSERT_EQ(rc.observers.size(), published.at("observers").size())
         << "the deck and the print must list the same observers";
     RunOptions options;
     options.mode = Mode::kHeron1;
@@ -194,10 +81,10 @@ struct Fixture : ::testing::Test {
     exact_options.harmonics = 4;
     exact = EvaluateFootprint(rc, exact_options);
   }
-  const Json& Obs(std::size_t j) const { return published["observers"][j]; }
+  const Json& Obs(std::size_t j) const { return published.at("observers").at(j); }
   const Json& Harmonic(std::size_t j, int k) const {
-    const Json& h = Obs(j)["harmonics"][static_cast<std::size_t>(k - 1)];
-    EXPECT_EQ(h["k"].Number(), k);
+    const Json& h = Obs(j).at("harmonics").at(static_cast<std::size_t>(k - 1));
+    EXPECT_EQ(h.at("k").get<double>(), k);
     return h;
   }
 
@@ -210,7 +97,7 @@ TEST_F(Fixture, ObserversMatchTheDeck) {
   for (std::size_t j = 0; j < rc.observers.size(); ++j) {
     const char* keys[] = {"x0", "y0", "z0"};
     for (int i = 0; i < 3; ++i)
-      EXPECT_NEAR(rc.observers[j].position[i] / kMetrePerFoot, Obs(j)[keys[i]].Number(), 1e-9)
+      EXPECT_NEAR(rc.observers[j].position[i] / kMetrePerFoot, Obs(j).at(keys[i]).get<double>(), 1e-9)
           << "observer " << j + 1 << " " << keys[i] << ": deck and print must be the same point";
   }
 }
@@ -219,7 +106,7 @@ TEST_F(Fixture, RetardedHubMatchesPrint) {
   for (std::size_t j = 0; j < rc.observers.size(); ++j) {
     for (int i = 0; i < 3; ++i) {
       const double ours = as_printed.rotors[0].retarded_hub[j * 3 + i] / kMetrePerFoot;
-      const double print = Obs(j)["retarded_hub"][static_cast<std::size_t>(i)].Number();
+      const double print = Obs(j).at("retarded_hub").at(static_cast<std::size_t>(i)).get<double>();
       EXPECT_NEAR(ours, print, 1e-4)
           << "observer " << j + 1 << ", retarded hub component " << "XYZ"[i]
           << ": list items 8-14 (with c^2 - V^2) must reproduce the printed position in ft";
@@ -232,7 +119,7 @@ TEST_F(Fixture, AsPrintedFrequenciesMatchPrint) {
   for (std::size_t j = 0; j < rc.observers.size(); ++j) {
     for (int k = 1; k <= 4; ++k) {
       const double ours = s.frequency_hz[j * s.num_harmonics + (k - 1)];
-      const double print = Harmonic(j, k)["f_hz"].Number();
+      const double print = Harmonic(j, k).at("f_hz").get<double>();
       if (j == 0 && k == 1) continue;  // the misprint, below
       EXPECT_NEAR(ours / print - 1.0, 0.0, 1e-6)
           << "observer " << j + 1 << ", k = " << k << ": the program's M0 (-M0 + 2 V^2/c^2) "
@@ -244,8 +131,8 @@ TEST_F(Fixture, AsPrintedFrequenciesMatchPrint) {
 TEST_F(Fixture, PrintedFirstFrequencyAtObserverOneIsAMisprint) {
   const RotorSpectra& s = as_printed.rotors[0];
   const double ours = s.frequency_hz[0];
-  const double print = Harmonic(0, 1)["f_hz"].Number();
-  const double print_k2 = Harmonic(0, 2)["f_hz"].Number();
+  const double print = Harmonic(0, 1).at("f_hz").get<double>();
+  const double print_k2 = Harmonic(0, 2).at("f_hz").get<double>();
   EXPECT_NEAR(ours / kCorrectedFirstFrequency - 1.0, 0.0, 1e-6)
       << "observer 1, k = 1: we must give " << kCorrectedFirstFrequency << " Hz; found " << ours;
   EXPECT_NEAR(print_k2 / 2.0 / kCorrectedFirstFrequency - 1.0, 0.0, 1e-8)
@@ -262,7 +149,7 @@ TEST_F(Fixture, AsPrintedLevelsMatchPrint) {
   for (std::size_t j = 0; j < rc.observers.size(); ++j) {
     for (int k = 1; k <= 4; ++k) {
       const Json& h = Harmonic(j, k);
-      const double print = h["spl_db"].Number();
+      const double print = h.at("spl_db").get<double>();
       const std::size_t i = j * s.num_harmonics + (k - 1);
       const double ours = PrintLevel(s.Amplitude(static_cast<int>(j), k));
       const double tolerance = k <= 2 ? 0.35 : 1.5;
@@ -271,7 +158,7 @@ TEST_F(Fixture, AsPrintedLevelsMatchPrint) {
                     "observer %zu k = %d: as printed %.3f dB, print %.3f dB (%+.3f); |C| %.4e "
                     "(print %.4e), |S| %.4e (print %.4e) lb/ft^2",
                     j + 1, k, ours, print, ours - print, std::abs(s.p_cos_pa[i]) / kPascalPerPsf,
-                    h["cpj"].Number(), std::abs(s.p_sin_pa[i]) / kPascalPerPsf, h["spj"].Number());
+                    h.at("cpj").get<double>(), std::abs(s.p_sin_pa[i]) / kPascalPerPsf, h.at("spj").get<double>());
       std::cout << line << "\n";
       RecordProperty("as_printed_minus_print_obs" + std::to_string(j + 1) + "_k" + std::to_string(k),
                      std::to_string(ours - print));
@@ -295,8 +182,8 @@ TEST_F(Fixture, PrintedLevelsFollowFromPrintedAmplitudes) {
     for (int k = 1; k <= 4; ++k) {
       const Json& h = Harmonic(j, k);
       const double from_amplitudes =
-          20.0 * std::log10(std::hypot(h["cpj"].Number(), h["spj"].Number())) + kPrintOffsetDb;
-      const double printed = h["spl_db"].Number();
+          20.0 * std::log10(std::hypot(h.at("cpj").get<double>(), h.at("spj").get<double>())) + kPrintOffsetDb;
+      const double printed = h.at("spl_db").get<double>();
       if (j == 1 && k == 1) {
         EXPECT_GT(std::abs(from_amplitudes - printed), 1e-5)
             << "observer 2, k = 1 of the print was inconsistent (2.6e-4 dB); it is consistent "
@@ -362,7 +249,7 @@ TEST_F(Fixture, PlainHeron1GivesPhysicalFrequencies) {
 TEST_F(Fixture, CorrectGeometryDoesNotReproduceThePrint) {
   for (std::size_t j = 0; j < rc.observers.size(); ++j) {
     for (int k = 1; k <= 4; ++k) {
-      const double print = Harmonic(j, k)["spl_db"].Number();
+      const double print = Harmonic(j, k).at("spl_db").get<double>();
       const double h = PrintLevel(heron1.rotors[0].Amplitude(static_cast<int>(j), k));
       const double e = PrintLevel(exact.rotors[0].Amplitude(static_cast<int>(j), k));
       char line[160];
@@ -376,7 +263,7 @@ TEST_F(Fixture, CorrectGeometryDoesNotReproduceThePrint) {
                      std::to_string(e - print));
     }
   }
-  const double print = Harmonic(0, 1)["spl_db"].Number();
+  const double print = Harmonic(0, 1).at("spl_db").get<double>();
   const double h = PrintLevel(heron1.rotors[0].Amplitude(0, 1));
   EXPECT_GT(std::abs(h - print), 0.5)
       << "observer 1, k = 1: with the correct flap-inboard geometry heron1 mode must not "
