@@ -71,72 +71,72 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(heron_warnings INTERFACE -Wno-restrict)
 endif()
 
-# Explicit list (no GLOB): a new stage of the pipeline is a visible change.
-# In the order of the data flow (docs/ARCHITECTURE.md).
+# Explicit list (no GLOB): a new file of a stage is a visible change. One
+# group per folder, in the layer order of docs/ARCHITECTURE.md.
 add_library(heron_core STATIC
-  # case (input)
+  # base: errors, units, threads, memory, atomic output files, the test hold, the version
   src/base/error.cpp
+  src/base/memory.cpp
+  src/base/thread_scope.cpp
+  src/base/test_hold.cpp
+  src/base/output_file.cpp
+  src/base/version.cpp
+  # case: the validated case, observers, flight, air and ground, georeference, the GIS module's loader
   src/case/azimuth_series.cpp
   src/case/observers.cpp
   src/case/case.cpp
   src/case/atmosphere.cpp
   src/case/model_options.cpp
-  src/output/model_scope.cpp
+  src/case/flight.cpp
+  src/case/georeference.cpp
+  src/case/utm_crs.cpp
+  src/case/gis_module_loader.cpp
+  # input: the deck and TOML readers
   src/input/deck_reader.cpp
   src/input/config_reader.cpp
   src/input/toml_keys.cpp
   src/input/observer_set_reader.cpp
-  src/case/flight.cpp
   src/input/flight_reader.cpp
-  src/case/georeference.cpp
-  src/case/utm_crs.cpp
-  src/case/gis_module_loader.cpp
-  src/run/options.cpp
-  # phase one
+  # source: Phase I
   src/source/kinematics.cpp
   src/source/coefficients.cpp
   src/source/source_table.cpp
   src/source/phase_one.cpp
-  # per-observer evaluator and its kernels
+  src/source/level_floor.cpp
+  src/source/rotor_thrust.cpp
+  # acoustics: Phase II (the kernels of src/acoustics/simd/ are added per SIMD level below)
   src/acoustics/acoustics.cpp
   src/acoustics/evaluate.cpp
   src/acoustics/evaluator.cpp
   src/acoustics/diagnostics.cpp
   src/acoustics/groups.cpp
-  # scheduler and the run
-  src/run/scheduler.cpp
-  src/run/run.cpp
-  src/base/memory.cpp
-  src/base/thread_scope.cpp
-  src/base/test_hold.cpp
-  # levels
-  src/levels/levels.cpp
-  src/source/level_floor.cpp
-  # propagation
   src/acoustics/propagation.cpp
   src/acoustics/reflection.cpp
-  # sinks
-  src/base/output_file.cpp
+  # levels: levels and exposure metrics
+  src/levels/levels.cpp
+  src/levels/exposure.cpp
+  # output: the sinks (HDF5, CSV, the 1969 report)
+  src/output/model_scope.cpp
   src/output/hdf5/handle.cpp
   src/output/hdf5/variables.cpp
   src/output/hdf5/chunks.cpp
   src/output/hdf5/sink.cpp
-  src/source/rotor_thrust.cpp
   src/output/csv/sink.cpp
   src/output/csv/file.cpp
   src/output/report.cpp
   src/output/sinks.cpp
-  src/base/version.cpp
-  # flyover: exposure metrics of fixed observers along a flight path
-  src/levels/exposure.cpp
+  # run: RunCase, the scheduler, heron sweep
+  src/run/options.cpp
+  src/run/scheduler.cpp
+  src/run/run.cpp
+  src/run/sweep.cpp
+  # flyover: exposure of fixed observers along a flight path
   src/flyover/flyover.cpp
   src/flyover/sinks.cpp
-  src/flyover/history.cpp  # --history: per-step levels and harmonics of chosen observers
-  src/flyover/sound.cpp    # --wav: the sound synthesised from them
+  src/flyover/history.cpp
+  src/flyover/sound.cpp
   src/flyover/wav_writer.cpp
-  # heron sweep
-  src/run/sweep.cpp
-  # heron export: results file -> raster -> GeoTIFF and contours
+  # export: results file -> raster -> GeoTIFF, contours, hemispheres
   src/export/export.cpp
   src/export/results_reader.cpp
   src/export/raster.cpp

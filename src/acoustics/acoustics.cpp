@@ -39,7 +39,7 @@ double CompactLoadingPressure(const double r_vec[3], double r, const double v[3]
   const Triple<double> vel{v[0], v[1], v[2]}, acc{a[0], a[1], a[2]};
   const Triple<double> load{l[0], l[1], l[2]}, load_rate{ld[0], ld[1], ld[2]};
   // This path's arrangements of M^2, 1 / D and the last factor
-  // (src/simd/compact_f1a.hpp).
+  // (src/acoustics/simd/compact_f1a.hpp).
   const double M2 = f1a::Dot(vel, vel) * inv_c * inv_c;
   const f1a::Projections<double> q = f1a::UnitProjections(n, vel, acc, load, load_rate, inv_c, M2);
   const double D = 1.0 - f1a::MachAlong(n, vel, inv_c), inv_D = 1.0 / D;
@@ -397,7 +397,7 @@ void Heron1Spectrum(const Rotor& rotor, const Heron1Coefficients& coefficients, 
         const double psi_b = rotor.psi0 + 2.0 * kPi * b / B;  // item 17
         double tau1 = hub.tau0;  // the hub's propagation time starts the first station
         for (int n = 0; n < N; ++n) {
-          // The iteration of Heron1History (src/simd/kernels.cpp; statements 210-260).
+          // The iteration of Heron1History (src/acoustics/simd/kernels.cpp; statements 210-260).
           int kk = 1;
           bool done = false;
           for (int iter = 1; !done; ++iter) {

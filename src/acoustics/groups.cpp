@@ -47,7 +47,7 @@ std::vector<RotorSpectra> CombineGroups(const Case& rc, const std::vector<RotorS
     const RotorSpectra& first = rotors[h];
     for (std::size_t j = 0; j < J; ++j) {
       // Members that cancel leave rounding of their own size: the group's
-      // floor is the sum of theirs (heron/level_floor.hpp).
+      // floor is the sum of theirs (heron/source/level_floor.hpp).
       double floor_pa = 0.0;
       for (int g : members) floor_pa += rotors[g].floor_pa[j];
       sum.floor_pa[j] = floor_pa;

@@ -1,5 +1,5 @@
 // `heron run CASE` for a case with [flight]: the flyover run, its CSV and
-// HDF5 outputs (heron/flyover.hpp).
+// HDF5 outputs (heron/flyover/flyover.hpp).
 #pragma once
 
 #include <chrono>

@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  // A test-only hook (src/test_hold.hpp); refused here, before any work,
+  // A test-only hook (src/base/test_hold.hpp); refused here, before any work,
   // when it is not one of its forms.
   try {
     heron::ValidateTestHold();

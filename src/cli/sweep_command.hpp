@@ -1,5 +1,5 @@
 // `heron sweep LIST [-o OUT.h5] ...`: the options; the sweep itself is
-// heron::RunSweep (heron/sweep.hpp).
+// heron::RunSweep (heron/run/sweep.hpp).
 #pragma once
 
 #include <CLI/CLI.hpp>

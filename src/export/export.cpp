@@ -1,7 +1,7 @@
 // heron export: HDF5 grid set (docs/OUTPUT-FORMAT.md) -> GeoTIFF / GeoJSON
 // contours, through GDAL: the options checked here, the field read by
 // results_reader, laid out by raster and written by the GIS module
-// (src/gis/gis_writer.cpp, loaded on first use).
+// (src/export/gis/gis_writer.cpp, loaded on first use).
 
 #include "heron/export/export.hpp"
 

@@ -1,4 +1,4 @@
-// The flyover run (heron/flyover.hpp). Per observer set and leg, a plan
+// The flyover run (heron/flyover/flyover.hpp). Per observer set and leg, a plan
 // says which hub-relative points the set's observers need at which
 // reception times; the points go through RunCase as the observers of the
 // leg's case; the exposure stage then reads each observer's history from

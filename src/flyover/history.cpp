@@ -1,4 +1,4 @@
-// Flyover histories (heron/flyover_history.hpp): the harmonics kept for the
+// Flyover histories (heron/flyover/history.hpp): the harmonics kept for the
 // requested observers, the emitting hub, the time-weighted levels and the
 // history CSV.
 

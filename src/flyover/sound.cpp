@@ -1,4 +1,4 @@
-// The flyover's sound at one observer from its history (heron/flyover_sound.hpp).
+// The flyover's sound at one observer from its history (heron/flyover/sound.hpp).
 
 #include "heron/flyover/sound.hpp"
 

@@ -1,4 +1,4 @@
-// The WAV of a flyover's sound at one observer (heron/flyover_sound.hpp),
+// The WAV of a flyover's sound at one observer (heron/flyover/sound.hpp),
 // through libsndfile, written beside the target and renamed on Finish.
 // libsndfile is loaded by the first WAV written (dlopen), not by every run:
 // it and its codecs (FLAC, Vorbis, Opus, MPEG) are seven more libraries to

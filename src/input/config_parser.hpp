@@ -1,4 +1,4 @@
-// The TOML case reader behind ParseConfig (heron/config_reader.hpp): one
+// The TOML case reader behind ParseConfig (heron/input/config_reader.hpp): one
 // parser a file, its errors collected and thrown together once the whole
 // file is read. The case, its rotors and its georeference are read in
 // config_reader.cpp; the observer sets in observer_set_reader.cpp.

@@ -1,4 +1,4 @@
-// The words that say what a run's results are (heron/model_scope.hpp).
+// The words that say what a run's results are (heron/output/model_scope.hpp).
 
 #include "heron/output/model_scope.hpp"
 

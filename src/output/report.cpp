@@ -83,7 +83,7 @@ void PrintSpectra(std::ostream& out, const Case& rotor_case, const RotorSpectra&
     Print(out, "  %5s %12s %14s %14s %10s\n", "k", "f (Hz)", "C (Pa)", "S (Pa)", "SPL (dB)");
     for (int k = 1; k <= s.num_harmonics; ++k) {
       const std::size_t i = j * s.num_harmonics + (k - 1);
-      if (!std::isfinite(levels.spl_db[i])) {  // below the floor (heron/level_floor.hpp)
+      if (!std::isfinite(levels.spl_db[i])) {  // below the floor (heron/source/level_floor.hpp)
         Print(out, "  %5d %12.5g %14s %14s %10s\n", k, s.frequency_hz[i], "-", "-", "no level");
         continue;
       }

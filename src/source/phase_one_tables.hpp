@@ -1,4 +1,4 @@
-// What Phase I prepares (include/heron/phase_one.hpp), as the evaluator reads
+// What Phase I prepares (include/heron/source/phase_one.hpp), as the evaluator reads
 // it; immutable during Phase II.
 #pragma once
 

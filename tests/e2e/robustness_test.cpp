@@ -102,7 +102,7 @@ class Robustness : public ::testing::Test {
   }
 
   // Starts heron in work() with stdout to /dev/null and stderr captured;
-  // `hold` non-empty sets HERON_TEST_HOLD (src/test_hold.hpp) for it.
+  // `hold` non-empty sets HERON_TEST_HOLD (src/base/test_hold.hpp) for it.
   pid_t Start(const std::vector<std::string>& args, const std::string& hold = "") const {
     std::vector<std::string> argv = {HeronExecutable().string()};
     argv.insert(argv.end(), args.begin(), args.end());
@@ -279,7 +279,7 @@ TEST_F(Robustness, SuccessfulRunReplacesTheOldFileAndLeavesNoTemporary) {
 
 constexpr const char* kNeedsCleanup =
     "heron died of the signal itself: main() must call heron::InstallSignalCleanup() "
-    "(include/heron/output_file.hpp) so that temporary files are removed";
+    "(include/heron/base/output_file.hpp) so that temporary files are removed";
 
 TEST_F(Robustness, SigtermDuringTheEvaluationExitsNonZeroAndLeavesNothing) {
   // The run holds before its first block (HERON_TEST_HOLD=evaluation) with

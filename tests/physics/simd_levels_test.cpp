@@ -3,7 +3,7 @@
 // has is used, so every level must give the same bits. It can, because each
 // lane performs the same IEEE operations in the same order at every width
 // (no FMA contraction; the exact kernel reduces over 8 logical lanes at
-// every level; src/simd/kernels.hpp). Tolerance: none (exact equality).
+// every level; src/acoustics/simd/kernels.hpp). Tolerance: none (exact equality).
 // Levels this CPU lacks are skipped, and say so.
 #include <gtest/gtest.h>
 

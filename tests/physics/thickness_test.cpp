@@ -1,7 +1,7 @@
 // The thickness term: a compact element of volume V moving with the blade,
 //   p_T = (rho0 V / 4 pi) d^2/dt^2 [1 / (r |1 - M_r|)]_ret.
 //
-// 1. The written-out formula (src/simd/compact_f1a.hpp, ThicknessSum) against
+// 1. The written-out formula (src/acoustics/simd/compact_f1a.hpp, ThicknessSum) against
 //    its definition: 1 / (r |1 - M_r|) at the emission time of each observer
 //    time (Newton on c (t - tau) = |x - y(tau)|), differenced twice in
 //    observer time at a fixed point (steps 2e-4 s and 1e-4 s, Richardson

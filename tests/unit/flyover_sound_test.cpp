@@ -1,4 +1,4 @@
-// The flyover's sound synthesised from a history (heron/flyover_sound.hpp)
+// The flyover's sound synthesised from a history (heron/flyover/sound.hpp)
 // against histories whose signal is known in closed form: a level held
 // for T seconds, a frequency ramp, two harmonics at once; the history CSV's
 // header and the emitting hub's defining equation.

@@ -1,6 +1,7 @@
 // Writers on a small hand-made result (no engine): layout, values, units,
 // and that a failed write leaves neither a temporary nor a changed target.
 
+#include "heron/heron.hpp"  // the umbrella header compiles on its own
 #include "heron/output/sinks.hpp"
 
 #include <gtest/gtest.h>
@@ -351,7 +352,7 @@ TEST_F(WritersTest, ReportShowsVersionCaseAndTables) {
 
 #if defined(__GLIBC__)
 // A streamed run's blocks reuse the pages of the block before them
-// (heron/memory.hpp): after RetainFreedMemory a block-sized array comes from
+// (heron/base/memory.hpp): after RetainFreedMemory a block-sized array comes from
 // the heap, which keeps freed pages, not from a mapping of its own that free
 // would give back to the system (glibc maps anything above 128 KiB by
 // default).

@@ -43,7 +43,7 @@ struct KernelDiagnostics {
 //   4 pi p = ldot_r / (c r D^2) + (l_r (1 - M^2) / D - l_M) / (r^2 D^2)
 //            + l_r Mdot_r / (c r D^3),       D = 1 - M_r.
 // Returns p (Pa); *doppler receives D. The vectorised kernels evaluate the
-// same terms (src/simd/compact_f1a.hpp).
+// same terms (src/acoustics/simd/compact_f1a.hpp).
 double CompactLoadingPressure(const double r_vec[3], double r, const double v[3], const double a[3],
                               const double l[3], const double ld[3], double c0, double* doppler);
 
@@ -51,7 +51,7 @@ double CompactLoadingPressure(const double r_vec[3], double r, const double v[3]
 // at source velocity v, acceleration a and jerk j, seen along r_vec of
 // length r from a fixed observer point (Farassat 1A's monopole, compact):
 //   p_T = (rho0 V / 4 pi) d^2/dt^2 [1 / (r |1 - M_r|)]_ret,   d/dt = (1 / (1 - M_r)) d/dtau,
-// written out in src/simd/compact_f1a.hpp (ThicknessSum), which the
+// written out in src/acoustics/simd/compact_f1a.hpp (ThicknessSum), which the
 // vectorised kernel evaluates too. Returns p_T (Pa).
 double CompactThicknessPressure(const double r_vec[3], double r, const double v[3], const double a[3],
                                 const double j[3], double displaced_mass, double c0);

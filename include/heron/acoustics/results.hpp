@@ -25,7 +25,7 @@ struct RotorSpectra {
   UnzeroedVector<double> retarded_hub;  // [j * 3 + i], m; of the first member
   UnzeroedVector<double> hub_mach;      // M0 toward the observer, per observer
   // Per observer, Pa: amplitudes below it are no level and were set to
-  // exactly zero (heron/level_floor.hpp); a group's is its members' sum.
+  // exactly zero (heron/source/level_floor.hpp); a group's is its members' sum.
   UnzeroedVector<double> floor_pa;
 
   std::size_t num_observers() const { return hub_mach.size(); }

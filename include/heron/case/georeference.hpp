@@ -49,7 +49,7 @@ struct CfAttribute {
 // standard parallels, polar_stereographic, mercator), the ellipsoid
 // (semi_major_axis, inverse_flattening), the prime meridian and the CRS,
 // datum and ellipsoid names, all read from the PROJ database through GDAL
-// (the UTM zones of WGS 84 and ETRS89: the same, built in; src/utm_crs.hpp).
+// (the UTM zones of WGS 84 and ETRS89: the same, built in; src/case/utm_crs.hpp).
 // A projection CF has no name for gives only the names and the ellipsoid (no
 // grid_mapping_name); crs_wkt then carries the definition alone.
 std::vector<CfAttribute> CfGridMapping(int epsg);
@@ -67,7 +67,7 @@ void BearingSinCos(double bearing_deg, double& sin_b, double& cos_b);
 // AUTHORITY["EPSG", ...] nodes; WKT 2 (2019) for a CRS that WKT 1 cannot
 // express), from the PROJ database through GDAL's OGRSpatialReference
 // (the UTM zones of WGS 84 and ETRS89: the same text, built in;
-// src/utm_crs.hpp).
+// src/case/utm_crs.hpp).
 // Throws heron::InputError naming the key `georeference.epsg` when the code
 // is unknown, is not a projected CRS, or its linear unit is not the metre;
 // `where` (the case file, say) prefixes the message when not empty:

@@ -1,5 +1,5 @@
 // The flyover run: what fixed observers hear while rotor 1's hub flies the
-// case's [flight] path, as exposure metrics per observer (heron/exposure.hpp).
+// case's [flight] path, as exposure metrics per observer (heron/levels/exposure.hpp).
 //
 // Quasi-steady method (README, "Flyover"): a ground observer at
 // x_o hears at reception time t the field that HERON's evaluator gives for an
@@ -60,7 +60,7 @@ struct FlyoverOptions {
   // map would serve (for tests of the map).
   bool per_observer = false;
   // Observers whose step-by-step histories go to history sinks
-  // (heron/flyover_history.hpp); committed with the other outputs.
+  // (heron/flyover/history.hpp); committed with the other outputs.
   HistoryRequest history;
 };
 

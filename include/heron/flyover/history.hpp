@@ -1,6 +1,6 @@
 // What one fixed observer hears during a flyover, step by step: the
 // reception times, levels and harmonics of the exposure computation
-// (heron/flyover.hpp) itself, handed to history sinks (the CSV of
+// (heron/flyover/flyover.hpp) itself, handed to history sinks (the CSV of
 // `--history`, the WAV of `--wav`; docs/OUTPUT-FORMAT.md, "Flyover
 // histories"). Nothing is evaluated a second time: RunFlyover keeps the
 // harmonics of the hub-relative points the requested observers read, and

@@ -1,5 +1,5 @@
 // The flyover as heard at one fixed observer: a pressure signal synthesised
-// from its history's harmonics (heron/flyover_history.hpp), each at its
+// from its history's harmonics (heron/flyover/history.hpp), each at its
 // Doppler-shifted received frequency with continuous phase, and its WAV file
 // (32-bit float, mono, calibrated in Pa per full-scale unit;
 // docs/OUTPUT-FORMAT.md, "Flyover sound").

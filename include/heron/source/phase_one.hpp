@@ -11,7 +11,7 @@
 
 namespace heron {
 
-struct PhaseOne;  // src/phase_one_tables.hpp
+struct PhaseOne;  // src/source/phase_one_tables.hpp
 
 // Validates the options and, for heron1 mode, the case's 1969
 // discretisation (ValidateForHeron1), and resolves the terms (ResolveTerms).

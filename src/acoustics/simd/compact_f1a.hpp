@@ -7,8 +7,8 @@
 //   4 pi p = ldot_r / (c r D^2) + (l_r (1 - M^2) / D - l_M) / (r^2 D^2)
 //            + l_r Mdot_r / (c r D^3),       D = 1 - M_r.
 // Templates on the number type T: double in CompactLoadingPressure
-// (src/acoustics.cpp), one vector register of doubles (a lane per sample or
-// chain) in the loops of src/simd/kernels.cpp. S is the type of constants
+// (src/acoustics/acoustics.cpp), one vector register of doubles (a lane per sample or
+// chain) in the loops of src/acoustics/simd/kernels.cpp. S is the type of constants
 // shared by every lane (1 / c), double in both.
 //
 // Bitwise reproducibility: each function below is one fixed arrangement of
@@ -34,7 +34,7 @@
 // Linkage: everything is in an unnamed namespace, so each translation unit,
 // each per-level object in particular, has its own internal copy: an
 // AVX-512 instantiation is never shared with another object
-// (src/simd/kernels.hpp, tests/unit/simd_objects_check.sh). always_inline
+// (src/acoustics/simd/kernels.hpp, tests/unit/simd_objects_check.sh). always_inline
 // keeps the loops' code as if the terms were written out in them: no calls,
 // no vector arguments passed through memory.
 #pragma once

@@ -1,6 +1,6 @@
 // The vectorised sample loops of Phase II, compiled once per instruction-set
 // level (HERON_SIMD_LEVEL names the namespace; CMakeLists.txt sets it with
-// the level's -m flags). See src/simd/kernels.hpp for why every level
+// the level's -m flags). See src/acoustics/simd/kernels.hpp for why every level
 // gives the same bits, and why nothing here may have external linkage but
 // the two entry points: only compiler builtins and the internal-linkage
 // templates of compact_f1a.hpp are called (no std:: function or template,

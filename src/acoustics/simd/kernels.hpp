@@ -1,6 +1,6 @@
 // Private to src/: the vectorised sample loops of the two Phase II kernels,
-// compiled once per x86-64 instruction-set level (src/simd/kernels.cpp,
-// see CMakeLists.txt) and chosen at run time by src/acoustics.cpp.
+// compiled once per x86-64 instruction-set level (src/acoustics/simd/kernels.cpp,
+// see CMakeLists.txt) and chosen at run time by src/acoustics/acoustics.cpp.
 //
 // Bitwise identical at every level: each lane performs the same IEEE
 // operations in the same order whatever the register width (no FMA

@@ -1,4 +1,4 @@
-// A sink's CSV output file (src/csv_file.hpp).
+// A sink's CSV output file (src/output/csv/file.hpp).
 
 #include "output/csv/file.hpp"
 

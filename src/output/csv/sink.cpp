@@ -64,7 +64,7 @@ void FormatSpectra(std::string& out, std::span<const Vec3> positions, std::size_
       Append(out, k);
       out += ',';
       Append(out, s.frequency_hz[i]);
-      // No level (heron/level_floor.hpp): C, S and SPL are empty fields (NaN to pandas).
+      // No level (heron/source/level_floor.hpp): C, S and SPL are empty fields (NaN to pandas).
       if (std::isfinite(levels.spl_db[i])) {
         for (double v : {s.p_cos_pa[i], s.p_sin_pa[i], levels.spl_db[i]}) out += ',', Append(out, v);
       } else {

@@ -1,4 +1,4 @@
-// The datasets and attributes both HDF5 writers share (src/hdf5_variables.hpp).
+// The datasets and attributes both HDF5 writers share (src/output/hdf5/variables.hpp).
 
 #include "output/hdf5/variables.hpp"
 

@@ -1,5 +1,5 @@
-// What both HDF5 writers (the snapshot sink, src/hdf5_sink.cpp; the flyover
-// sink, src/flyover_sinks.cpp) write alike: the run's root attributes,
+// What both HDF5 writers (the snapshot sink, src/output/hdf5/sink.cpp; the flyover
+// sink, src/flyover/sinks.cpp) write alike: the run's root attributes,
 // chunked datasets with units and long_name, a set's coordinates and, for a
 // georeferenced case, its CF map coordinates (docs/OUTPUT-FORMAT.md).
 //
