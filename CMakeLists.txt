@@ -164,6 +164,7 @@ if(HERON_MPI)
                         "found a serial one via ${HDF5_C_COMPILER_EXECUTABLE}")
   endif()
   target_sources(heron_core PRIVATE src/mpi/session.cpp src/mpi/agree.cpp src/mpi/exchange.cpp
+                                    src/mpi/broadcast.cpp src/mpi/parallel_file.cpp src/mpi/processes.cpp
                                     src/mpi/distributed_run.cpp)
   # The C API only: OpenMPI's mpi.h would otherwise pull in its deprecated C++
   # bindings, which MPI::MPI_C does not link.

@@ -2,6 +2,10 @@
 
 #include "cli/run_command.hpp"
 
+#ifdef HERON_WITH_MPI  // the cases shared by the ranks of MPI_COMM_WORLD
+#include "mpi/processes.hpp"
+#endif
+
 namespace heron::cli {
 
 void AddSweepOptions(CLI::App& sweep, SweepArguments& args) {
@@ -18,7 +22,14 @@ void AddSweepOptions(CLI::App& sweep, SweepArguments& args) {
 int RunSweepCommand(SweepArguments& args, const std::string& history) {
   FromString(args.mode, args.request.options.mode);  // IsMember has vetted the text
   args.request.history = history;
+#ifdef HERON_WITH_MPI
+  const mpi::MpiProcesses world;
+  SweepRequest request = args.request;
+  request.processes = &world;
+  return RunSweep(request);
+#else
   return RunSweep(args.request);
+#endif
 }
 
 }  // namespace heron::cli

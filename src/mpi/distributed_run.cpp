@@ -450,7 +450,7 @@ RunResult RunDistributed(const RunRequest& req) {
   if (rc.flight) return RunFlyoverOnRanks(comm, req, rc, start);
 
   Timings timings;
-  const ParallelFile parallel{comm};
+  const MpiParallelFile parallel(comm);
   std::unique_ptr<DistributedScheduler> scheduler;
   std::vector<std::unique_ptr<Sink>> sinks;
   Summary summary;

@@ -1,14 +1,26 @@
-// What Hdf5Sink needs to open its file on every rank of an MPI communicator
-// (Hdf5Options::parallel); every rank must then drive the sink with the same
-// calls.
+// The HDF5 sink's parallel file (src/output/hdf5/parallel_file.hpp) on the
+// ranks of an MPI communicator: collective MPI-IO.
 #pragma once
 
 #include <mpi.h>
 
-namespace heron {
+#include <string>
 
-struct ParallelFile {
-  MPI_Comm comm = MPI_COMM_NULL;
+#include "output/hdf5/parallel_file.hpp"
+
+namespace heron::mpi {
+
+class MpiParallelFile final : public ParallelFile {
+ public:
+  explicit MpiParallelFile(MPI_Comm comm) : comm_(comm) {}
+
+  int rank() const override;
+  void Broadcast(std::string& text) const override;
+  herr_t SetFileAccess(hid_t fapl) const override;
+  herr_t SetTransfer(hid_t dxpl) const override;
+
+ private:
+  MPI_Comm comm_;
 };
 
-}  // namespace heron
+}  // namespace heron::mpi

@@ -28,14 +28,9 @@
 #include "heron/base/error.hpp"
 #include "heron/base/output_file.hpp"
 #include "heron/case/case.hpp"
+#include "heron/run/processes.hpp"
 #include "heron/run/run.hpp"
 #include "heron/output/sinks.hpp"
-
-#ifdef HERON_WITH_MPI
-#include <mpi.h>
-
-#include "mpi/agree.hpp"
-#endif
 
 namespace heron {
 namespace {
@@ -225,14 +220,10 @@ int RunSweep(const SweepRequest& request) {
   SweepRequest args = request;
   const std::string& history = args.history;
   const auto start = std::chrono::steady_clock::now();
-  int rank = 0, ranks = 1;
-#ifdef HERON_WITH_MPI
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  auto agree = [&](const Failure& f) { return mpi::Agree(MPI_COMM_WORLD, f); };
-#else
-  auto agree = [](const Failure& f) { return f; };
-#endif
+  const OneProcess alone;
+  const Processes& processes = args.processes != nullptr ? *args.processes : alone;
+  const int rank = processes.rank(), ranks = processes.size();
+  auto agree = [&](const Failure& f) { return processes.Agree(f); };
   auto fail = [&](const Failure& f) {
     if (rank == 0) std::cerr << "heron: error: " << f.message << "\n";
     return f.code;
@@ -260,11 +251,7 @@ int RunSweep(const SweepRequest& request) {
     scratch.reset();
     return fail(f);
   }
-#ifdef HERON_WITH_MPI
-  int length = static_cast<int>(work.size());
-  MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  work.resize(static_cast<std::size_t>(length));
-  MPI_Bcast(work.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+  processes.Broadcast(work);
   failure = CaptureFailure([&] {
     if (rank != 0) scratch = std::make_unique<ScratchDirectory>(args.hdf5_path, work, cases.size(), ".h5", false);
   });
@@ -272,7 +259,6 @@ int RunSweep(const SweepRequest& request) {
     scratch.reset();
     return fail(f);
   }
-#endif
   std::vector<std::string> files;
   for (std::size_t i = 0; i < cases.size(); ++i) files.push_back(scratch->File(i));
   // Rank 0 owns the directory: resetting it removes the files and the
@@ -320,11 +306,8 @@ int RunSweep(const SweepRequest& request) {
   });
   cleanup();
   if (const Failure f = agree(failure); f.code != 0) return fail(f);
-  unsigned long long total = observers;
-#ifdef HERON_WITH_MPI
-  MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
-  MPI_Allreduce(MPI_IN_PLACE, &not_converged, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
-#endif
+  const unsigned long long total = processes.Sum(observers);
+  not_converged = processes.Sum(not_converged);
   if (rank == 0) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "heron: sweep: %zu cases, %llu observers, %d rank(s) x %d threads, total %.3f s -> %s\n",

@@ -49,12 +49,12 @@ class Sink {
 // levels: size against writing time).
 constexpr int kDefaultHdf5Compression = 1;
 
-struct ParallelFile;  // the MPI driver's communicator (src/mpi/parallel_file.hpp)
+class ParallelFile;  // a file written by several processes (src/output/hdf5/parallel_file.hpp)
 
 struct Hdf5Options {
   int compression = kDefaultHdf5Compression;  // 0 = none, 1..9 = deflate level (after the byte shuffle)
-  // Open the file on every rank of an MPI communicator (collective metadata
-  // and transfers); null: an ordinary serial file.
+  // Open the file on every process of `parallel` (collective metadata and
+  // transfers); null: an ordinary serial file.
   const ParallelFile* parallel = nullptr;
 };
 

@@ -6,15 +6,17 @@
 // starting with # are skipped), or a TOML file (*.toml) with
 // `cases = ["a.toml", "b.deck", ...]`; paths are relative to LIST.
 //
-// Serially the cases run one after another (oneTBB inside each), each through
-// RunCase. Built with HERON_MPI and started under mpirun, the cases are dealt
-// out round-robin to the ranks (case i to rank i mod P), each rank writing its
-// cases to temporary files beside OUT.h5 (a directory every rank can reach);
-// rank 0 then copies them into OUT.h5 in list order. Results are value for
-// value those of `heron run` on each case. The temporary files live in a
-// scratch directory OUT.h5.sweep.<pid> (heron::ScratchDirectory) that every
-// exit path removes, and so does the signal handler on SIGINT/SIGTERM/SIGHUP
-// (on every rank), so an interrupted sweep leaves nothing beside OUT.h5.
+// In one process the cases run one after another (oneTBB inside each), each
+// through RunCase. On several processes (SweepRequest::processes: the MPI
+// ranks when built with HERON_MPI and started under mpirun), the cases are
+// dealt out round-robin (case i to process i mod P), each process writing its
+// cases to temporary files beside OUT.h5 (a directory every process can
+// reach); process 0 then copies them into OUT.h5 in list order. Results are
+// value for value those of `heron run` on each case. The temporary files live
+// in a scratch directory OUT.h5.sweep.<pid> (heron::ScratchDirectory) that
+// every exit path removes, and so does the signal handler on
+// SIGINT/SIGTERM/SIGHUP (on every process), so an interrupted sweep leaves
+// nothing beside OUT.h5.
 #pragma once
 
 #include <string>
@@ -24,6 +26,8 @@
 
 namespace heron {
 
+class Processes;  // heron/run/processes.hpp
+
 struct SweepRequest {
   std::string list_path;
   std::string hdf5_path;  // empty: <LIST stem>.h5
@@ -31,12 +35,12 @@ struct SweepRequest {
   RunOptions options;
   int compression = kDefaultHdf5Compression;  // deflate level of the HDF5 output, 0 = none
   std::string history;                        // the command line, for the file's history attribute
+  const Processes* processes = nullptr;       // the processes sharing the cases; null: this one alone
 };
 
-// Runs the sweep (serially, or over MPI_COMM_WORLD when built with MPI and
-// started on more than one rank); prints errors once and returns the exit
-// status: 0, 1 (I/O or other failure) or 2 (a list, case or option was
-// rejected).
+// Runs the sweep on `request.processes` (every one of them calls it alike);
+// prints errors once and returns the exit status: 0, 1 (I/O or other
+// failure) or 2 (a list, case or option was rejected).
 int RunSweep(const SweepRequest& request);
 
 }  // namespace heron

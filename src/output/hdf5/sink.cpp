@@ -17,6 +17,7 @@
 
 #include "output/hdf5/chunks.hpp"
 #include "output/hdf5/handle.hpp"
+#include "output/hdf5/parallel_file.hpp"
 #include "output/hdf5/variables.hpp"
 #include "heron/case/georeference.hpp"
 #include "heron/output/model_scope.hpp"
@@ -26,12 +27,6 @@
 #include "heron/base/units.hpp"
 #include "base/parallel_for.hpp"
 #include "source/rotor_thrust.hpp"
-
-#ifdef HERON_WITH_MPI  // MPI-IO: one file written collectively by every rank
-#include <mpi.h>
-
-#include "mpi/parallel_file.hpp"
-#endif
 
 namespace heron {
 namespace {
@@ -90,12 +85,11 @@ struct Hdf5Sink::State {
   std::vector<Source> sources;
   Handle total_oaspl, total_dba;
   Handle x_scale, y_scale, harmonic_scale, observer_scale;
-#ifdef HERON_WITH_MPI  // a file opened on `comm` by every rank alike
-  MPI_Comm comm = MPI_COMM_NULL;  // MPI_COMM_NULL: a serial file
+  // A file opened by every process of `parallel` alike.
+  const ParallelFile* parallel = nullptr;  // null: a serial file
   int rank = 0;
-  bool block_write = false;  // in WriteBlock: every rank writes its own block
+  bool block_write = false;  // in WriteBlock: every process writes its own block
   Handle dxpl;               // collective transfers
-#endif
 
   // Serial files: blocks of doubles go through the chunk writer. With more
   // than one thread a block is compressed and written by a writer thread
@@ -109,13 +103,7 @@ struct Hdf5Sink::State {
   explicit State(const std::string& path) : target(path), output(path) {}
   ~State() { Wait(std::nothrow); }
 
-  bool Serial() const {
-#ifdef HERON_WITH_MPI
-    return comm == MPI_COMM_NULL;
-#else
-    return true;
-#endif
-  }
+  bool Serial() const { return parallel == nullptr; }
 
   // Waits for the writer thread; rethrows its failure.
   void Wait() {
@@ -127,7 +115,7 @@ struct Hdf5Sink::State {
   }
 
   // Values of dataset `set` at `start` over `count` (row-major): written
-  // now under MPI, else kept for Submit.
+  // now to a parallel file, else kept for Submit.
   void Put(hid_t set, std::vector<hsize_t> start, std::vector<hsize_t> count, UnzeroedVector<double> data,
            const std::string& name) {
     if (!Serial()) {
@@ -188,7 +176,7 @@ struct Hdf5Sink::State {
   }
 
   // The shared coordinate writers' datasets (hdf5_variables.hpp): 1-D ones
-  // written at once (by rank 0 under MPI), 2-D ones through Put.
+  // written at once (by process 0 of a parallel file), 2-D ones through Put.
   struct Coordinates final : CoordinateWriter {
     explicit Coordinates(State& state) : s(state) {}
     const Hdf5Checker& checker() const override { return s.checker; }
@@ -219,11 +207,11 @@ struct Hdf5Sink::State {
              const std::vector<T, Allocator>& data, const std::string& name) const {
     hsize_t total = 1;
     for (hsize_t c : count) total *= c;
-#ifdef HERON_WITH_MPI  // every rank takes part in every write
-    // Blocks: each rank its own (possibly empty) block. Everything else
-    // (coordinates, harmonic numbers) holds the same values on every rank:
-    // rank 0 writes them, the others an empty selection.
-    if (comm != MPI_COMM_NULL && (total == 0 || (!block_write && rank != 0))) {
+    // A parallel file: every process takes part in every write. Blocks: each
+    // process its own (possibly empty) block. Everything else (coordinates,
+    // harmonic numbers) holds the same values on every process: process 0
+    // writes them, the others an empty selection.
+    if (!Serial() && (total == 0 || (!block_write && rank != 0))) {
       const Handle file_space(Check(H5Dget_space(set), name), H5Sclose);
       Check(H5Sselect_none(file_space), name);
       const hsize_t one = 1;
@@ -234,19 +222,16 @@ struct Hdf5Sink::State {
       Check(H5Dwrite(set, type, memory_space, file_space, dxpl, &dummy), name);
       return;
     }
-#endif
     if (total == 0) return;
     const Handle file_space(Check(H5Dget_space(set), name), H5Sclose);
     Check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), name);
     const Handle memory_space(
         Check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), name), H5Sclose);
     const hid_t type = std::is_same_v<T, int> ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
-#ifdef HERON_WITH_MPI  // a collective transfer
-    if (comm != MPI_COMM_NULL) {
+    if (!Serial()) {  // a collective transfer
       Check(H5Dwrite(set, type, memory_space, file_space, dxpl, data.data()), name);
       return;
     }
-#endif
     Check(H5Dwrite(set, type, memory_space, file_space, H5P_DEFAULT, data.data()), name);
   }
 
@@ -416,24 +401,18 @@ Hdf5Sink::Hdf5Sink(const std::string& path, const Case& rotor_case, const ModelO
   const Handle fapl(s.Check(H5Pcreate(H5P_FILE_ACCESS), "file properties"), H5Pclose);
   s.Check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "file properties");
   std::string create_path = s.output.temp_path();
-#ifdef HERON_WITH_MPI
-  // One file, rank 0's temporary, opened by every rank: every rank made its
-  // own (empty) AtomicOutputFile above, removed again when the sink goes;
-  // rank 0's is the file, committed by rank 0 only.
-  s.comm = hdf5.parallel != nullptr ? hdf5.parallel->comm : MPI_COMM_NULL;
-  if (s.comm != MPI_COMM_NULL) {
-    MPI_Comm_rank(s.comm, &s.rank);
-    int length = static_cast<int>(create_path.size());
-    MPI_Bcast(&length, 1, MPI_INT, 0, s.comm);
-    create_path.resize(static_cast<std::size_t>(length));
-    MPI_Bcast(create_path.data(), length, MPI_CHAR, 0, s.comm);
-    s.Check(H5Pset_fapl_mpio(fapl, s.comm, MPI_INFO_NULL), "MPI-IO file access");
+  // A parallel file: one file, process 0's temporary, opened by every
+  // process: every process made its own (empty) AtomicOutputFile above,
+  // removed again when the sink goes; process 0's is the file, committed by
+  // process 0 only.
+  s.parallel = hdf5.parallel;
+  if (s.parallel != nullptr) {
+    s.rank = s.parallel->rank();
+    s.parallel->Broadcast(create_path);
+    s.Check(s.parallel->SetFileAccess(fapl), "MPI-IO file access");
     s.dxpl = Handle(s.Check(H5Pcreate(H5P_DATASET_XFER), "transfer properties"), H5Pclose);
-    s.Check(H5Pset_dxpl_mpio(s.dxpl, H5FD_MPIO_COLLECTIVE), "collective transfers");
+    s.Check(s.parallel->SetTransfer(s.dxpl), "collective transfers");
   }
-#else
-  if (hdf5.parallel != nullptr) throw std::logic_error("Hdf5Sink: a parallel file needs a build with HERON_MPI");
-#endif
   s.file = Handle(s.Check(H5Fcreate(create_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create"),
                   H5Fclose);
   WriteRunAttributes(s.checker, s.file, rotor_case, mode, history);
@@ -532,20 +511,16 @@ void Hdf5Sink::WriteBlock(const BlockView& view) {
   const std::size_t first = view.first;
   s.Wait();
   if (!s.created) s.CreateVariables(block);
-#ifdef HERON_WITH_MPI  // from here each rank writes its own block
+  // From here each process of a parallel file writes its own block.
   s.block_write = true;
   struct Reset {
     bool& flag;
     ~Reset() { flag = false; }
   } reset{s.block_write};
-#endif
   // The spectra's shapes were checked by ComputeLevels.
   const std::size_t count = block.num_observers();
-#ifdef HERON_WITH_MPI  // an empty block still takes part in the collective writes
-  if (count == 0 && s.comm == MPI_COMM_NULL) return;
-#else
-  if (count == 0) return;
-#endif
+  // An empty block of a parallel file still takes part in the collective writes.
+  if (count == 0 && s.Serial()) return;
   std::vector<hsize_t> start2, count2, start3, count3;
   if (s.shape.grid) {
     if (first % s.nx != 0 || count % s.nx != 0)
@@ -655,12 +630,10 @@ void Hdf5Sink::Finish(const ConvergenceSummary& convergence) {
   s.CloseSet();
   s.Check(H5Fflush(s.file, H5F_SCOPE_GLOBAL), "flush");
   s.file.Reset();
-#ifdef HERON_WITH_MPI  // closed on every rank; rank 0 owns the file
-  if (s.comm != MPI_COMM_NULL) {
+  if (!s.Serial()) {  // closed on every process; process 0 owns the file
     s.dxpl.Reset();
     if (s.rank != 0) return;
   }
-#endif
   s.output.Commit();
 }
 
