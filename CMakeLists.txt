@@ -125,17 +125,18 @@ add_library(heron_core STATIC
   src/output/csv/file.cpp
   src/output/report.cpp
   src/output/sinks.cpp
-  # run: RunCase, the scheduler, heron sweep
+  # run: RunCase, its options, the block scheduler
   src/run/options.cpp
   src/run/scheduler.cpp
   src/run/run.cpp
-  src/run/sweep.cpp
   # flyover: exposure of fixed observers along a flight path
   src/flyover/flyover.cpp
   src/flyover/sinks.cpp
   src/flyover/history.cpp
   src/flyover/sound.cpp
   src/flyover/wav_writer.cpp
+  # sweep: heron sweep, many cases (snapshots and flyovers) into one file
+  src/sweep/sweep.cpp
   # export: results file -> raster -> GeoTIFF, contours, hemispheres
   src/export/export.cpp
   src/export/results_reader.cpp

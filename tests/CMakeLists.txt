@@ -131,6 +131,13 @@ add_test(NAME Layers.CheckFailsOnAnUpwardOrBareInclude
 set_tests_properties(Layers.NoFolderIncludesALaterLayer Layers.CheckFailsOnAnUpwardOrBareInclude
                      PROPERTIES LABELS unit)
 
+# heron sweep: a flyover case as heron run -o writes it; a bad late case
+# refused before any case is computed.
+add_test(NAME SweepRunsAFlyoverCaseAsAFlyover
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sweep_flyover_test.py
+                 $<TARGET_FILE:heron> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_flyover_work)
+set_tests_properties(SweepRunsAFlyoverCaseAsAFlyover PROPERTIES LABELS e2e)
+
 add_test(NAME RegressionOutputsUnchanged
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_test.py
                  $<TARGET_FILE:heron> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/regression_work)

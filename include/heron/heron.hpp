@@ -12,4 +12,4 @@
 #include "heron/output/sinks.hpp"
 #include "heron/run/options.hpp"
 #include "heron/run/run.hpp"
-#include "heron/run/sweep.hpp"
+#include "heron/sweep/sweep.hpp"

@@ -1,11 +1,11 @@
 // `heron sweep LIST [-o OUT.h5] ...`: the options; the sweep itself is
-// heron::RunSweep (heron/run/sweep.hpp).
+// heron::RunSweep (heron/sweep/sweep.hpp).
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "heron/run/sweep.hpp"
+#include "heron/sweep/sweep.hpp"
 
 namespace heron::cli {
 

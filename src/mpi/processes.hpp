@@ -1,4 +1,4 @@
-// A sweep's processes (heron/run/processes.hpp) as the ranks of an MPI
+// A sweep's processes (heron/sweep/processes.hpp) as the ranks of an MPI
 // communicator.
 #pragma once
 
@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "heron/run/processes.hpp"
+#include "heron/sweep/processes.hpp"
 
 namespace heron::mpi {
 

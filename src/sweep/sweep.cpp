@@ -1,6 +1,6 @@
-// `heron sweep`: see include/heron/sweep.hpp.
+// `heron sweep`: see include/heron/sweep/sweep.hpp.
 
-#include "heron/run/sweep.hpp"
+#include "heron/sweep/sweep.hpp"
 
 #include <hdf5.h>
 #include <hdf5_hl.h>
@@ -28,8 +28,10 @@
 #include "heron/base/error.hpp"
 #include "heron/base/output_file.hpp"
 #include "heron/case/case.hpp"
-#include "heron/run/processes.hpp"
+#include "heron/sweep/processes.hpp"
+#include "heron/flyover/flyover.hpp"
 #include "heron/run/run.hpp"
+#include "heron/source/phase_one.hpp"
 #include "heron/output/sinks.hpp"
 
 namespace heron {
@@ -265,6 +267,26 @@ int RunSweep(const SweepRequest& request) {
   // directory there; elsewhere it only leaves the signal-cleanup table.
   auto cleanup = [&] { scratch.reset(); };
 
+  // Every case is read and checked against the options before any is
+  // computed, so a bad case late in the list costs no computation.
+  std::vector<Case> read(cases.size());
+  failure = CaptureFailure([&] {
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      try {
+        read[i] = ReadCase(cases[i].path);
+        ResolveTerms(read[i], args.options);
+        if (args.options.mode == Mode::kHeron1) ValidateForHeron1(read[i]);
+        if (read[i].flight) CheckFlyoverOutputs(read[i], false);
+      } catch (const InputError& e) {
+        throw InputError("case " + cases[i].name + ": " + e.what());
+      }
+    }
+  });
+  if (const Failure f = agree(failure); f.code != 0) {
+    cleanup();
+    return fail(f);
+  }
+
   const ThreadScope threads(args.options.threads);
   std::size_t observers = 0;
   unsigned long long not_converged = 0;  // cases whose criterion failed
@@ -275,14 +297,27 @@ int RunSweep(const SweepRequest& request) {
     failure = CaptureFailure([&] {
       if (i >= cases.size()) return;
       const auto t0 = std::chrono::steady_clock::now();
-      const Case rc = ReadCase(cases[i].path);
+      const Case& rc = read[i];
       for (const std::string& w : rc.warnings) std::fprintf(stderr, "heron: warning: %s\n", w.c_str());
-      Hdf5Sink writer(files[i], rc, args.options, history, Hdf5Options{args.compression, nullptr});
-      Sink* sinks[] = {&writer};
-      Summary summary;
-      RunCase(rc, args.options, sinks, &summary);
-      const ConvergenceSummary& c = summary.convergence;
-      const std::size_t n = summary.observers;
+      ConvergenceSummary c;
+      std::size_t n = 0;
+      if (rc.flight) {
+        // A flyover case as `heron run -o` writes it: exposure of the fixed
+        // observers along the path.
+        FlyoverHdf5Sink writer(files[i], rc, args.options, history, args.compression);
+        ExposureSink* sinks[] = {&writer};
+        FlyoverSummary summary;
+        RunFlyover(rc, args.options, sinks, &summary, {}, FlyoverOptions{});
+        c = summary.evaluation.convergence;
+        n = summary.observers;
+      } else {
+        Hdf5Sink writer(files[i], rc, args.options, history, Hdf5Options{args.compression, nullptr});
+        Sink* sinks[] = {&writer};
+        Summary summary;
+        RunCase(rc, args.options, sinks, &summary);
+        c = summary.convergence;
+        n = summary.observers;
+      }
       observers += n;
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (!args.quiet) {

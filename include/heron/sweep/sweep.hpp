@@ -26,7 +26,7 @@
 
 namespace heron {
 
-class Processes;  // heron/run/processes.hpp
+class Processes;  // heron/sweep/processes.hpp
 
 struct SweepRequest {
   std::string list_path;
