@@ -24,7 +24,44 @@ class ConfigParser : private TomlKeyReader {
   Case Parse(const std::string& text);
 
  private:
+  // A [[rotor]] station's data as written, before conversion.
+  struct RawStation {
+    std::optional<double> r_over_R;
+    RawSeries F_N, F_T, eta_N, eta_T;
+    std::optional<double> section_area, span;  // case units (ft^2, ft or m^2, m)
+    std::string path;
+  };
+
+  // [units]: sets units_.
+  void ReadUnits(const toml::table& root);
+  // [atmosphere]: the speed of sound, the density and the air's state.
+  void ReadAtmosphere(const toml::table& table, Case& rotor_case);
+  // The [[rotor]] tables, then the density the thickness term needs.
+  void ReadRotors(const toml::table& root, Case& rotor_case);
+  void CheckDensityForThickness(const toml::table& root, const Case& rotor_case);
+  // The plain `observers` list and the [[observer_set]] tables.
+  void ReadObservers(const toml::table& root, Case& rotor_case);
+
   Rotor ReadRotor(const toml::table& table, int index);
+  // A rotor's scalar keys: speed, size, hinges, hub and shaft attitude.
+  void ReadRotorScalars(const toml::table& table, const std::string& path, Rotor& rotor);
+  // [[rotor.station]] as written; nullptr `array` when there is none.
+  std::vector<RawStation> ReadStations(const toml::table& table, const std::string& path,
+                                       const toml::array*& array);
+  // section_area and span: at every station or none, strips on the blade
+  // and apart. Whether every station has a valid volume.
+  bool CheckVolumes(const std::vector<RawStation>& stations, const toml::node* station_node,
+                    const toml::array* station_array, const std::string& path, double radius);
+  // One form a rotor (harmonics or samples of one length): the first series given, or nullptr.
+  const RawSeries* CheckOneForm(const RawSeries& flap, const RawSeries& lag,
+                                const std::vector<RawStation>& stations);
+  // [rotor.heron1]: card 3's discretisation, defaults from the data given.
+  void ReadHeron1(const toml::table& table, const std::string& path, const RawSeries* first,
+                  const RawSeries& flap, const RawSeries& lag, const std::vector<RawStation>& stations,
+                  Rotor& rotor);
+  // The blade data in SI, by the deck's conversion helpers.
+  void ConvertBladeData(const RawSeries& flap, const RawSeries& lag, const std::vector<RawStation>& stations,
+                        bool volumes, Rotor& rotor) const;
   void ReadObserverSet(const toml::table& table, int index, Case& rotor_case);
   void ReadGrid(const toml::table& table, const std::string& path, const Case& rotor_case,
                 ObserverSet& set);

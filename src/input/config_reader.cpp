@@ -45,7 +45,21 @@ Rotor ConfigParser::ReadRotor(const toml::table& t, int index) {
   const auto name = ReadString(t, path, "name", false);
   rotor.origin = file_ + ":" + std::to_string(t.source().begin.line) + ": " + path +
                  (name ? " \"" + *name + "\"" : "");
+  ReadRotorScalars(t, path, rotor);
 
+  // The blade data, as written; converted below once the form is known.
+  const RawSeries flap = ReadSeries(t, path, "flap");
+  const RawSeries lag = ReadSeries(t, path, "lag");
+  const toml::array* station_array = nullptr;
+  const std::vector<RawStation> stations = ReadStations(t, path, station_array);
+  const bool volumes_complete = CheckVolumes(stations, t.get("station"), station_array, path, rotor.radius);
+  const RawSeries* first = CheckOneForm(flap, lag, stations);
+  ReadHeron1(t, path, first, flap, lag, stations, rotor);
+  ConvertBladeData(flap, lag, stations, volumes_complete, rotor);
+  return rotor;
+}
+
+void ConfigParser::ReadRotorScalars(const toml::table& t, const std::string& path, Rotor& rotor) {
   if (const auto rpm = ReadNumber(t, path, "rpm", true, "rev/min")) {
     RequireRange(*rpm > 0, t, "rpm", path, "rpm > 0", *rpm);
     rotor.omega = RadPerSecFromRpm(*rpm);  // read in rpm, converted to rad/s here
@@ -74,19 +88,14 @@ Rotor ConfigParser::ReadRotor(const toml::table& t, int index) {
   rotor.phi0 = ReadAngle(t, path, "shaft_roll", "deg");        // converted to rad there
   rotor.theta_dot = ReadAngle(t, path, "pitch_rate", "deg/s");  // converted to rad/s there
   rotor.phi_dot = ReadAngle(t, path, "roll_rate", "deg/s");     // converted to rad/s there
+}
 
-  // The blade data, as written; converted below once the form is known.
-  const RawSeries flap = ReadSeries(t, path, "flap");
-  const RawSeries lag = ReadSeries(t, path, "lag");
-  struct RawStation {
-    std::optional<double> r_over_R;
-    RawSeries F_N, F_T, eta_N, eta_T;
-    std::optional<double> section_area, span;  // case units (ft^2, ft or m^2, m)
-    std::string path;
-  };
+std::vector<ConfigParser::RawStation> ConfigParser::ReadStations(const toml::table& t, const std::string& path,
+                                                                 const toml::array*& station_array) {
+  const std::string length_unit = units_.metre_per_length == 1.0 ? "m" : "ft";
   std::vector<RawStation> stations;
   const toml::node* station_node = t.get("station");
-  const toml::array* station_array = station_node ? station_node->as_array() : nullptr;
+  station_array = station_node ? station_node->as_array() : nullptr;
   if (!station_node) {
     errors_.Add(Where(t), path + ".station", "one or more [[rotor.station]] tables",
                 "no such key");
@@ -122,12 +131,17 @@ Rotor ConfigParser::ReadRotor(const toml::table& t, int index) {
       stations.push_back(std::move(raw));
     }
   }
+  return stations;
+}
 
+bool ConfigParser::CheckVolumes(const std::vector<RawStation>& stations, const toml::node* station_node,
+                                const toml::array* station_array, const std::string& path, double radius) {
   // Volumes (the thickness term): section_area and span at every station or
   // at none. Each station stands for the strip r +- span / 2 of the blade
   // (its volume sits at its radius, so the strip is centred there): the
   // spans sum to at most R, every strip lies within [0, R], and, in order of
   // radius, no strip overlaps the next (1e-9 R of rounding allowed).
+  const std::string length_unit = units_.metre_per_length == 1.0 ? "m" : "ft";
   const auto has_volume = [](const RawStation& s) { return s.section_area || s.span; };
   const bool any_volume = std::any_of(stations.begin(), stations.end(), has_volume);
   if (any_volume) {
@@ -149,52 +163,55 @@ Rotor ConfigParser::ReadRotor(const toml::table& t, int index) {
     }
   }
   const bool volumes_complete =
-      any_volume && rotor.radius > 0 &&
+      any_volume && radius > 0 &&
       std::all_of(stations.begin(), stations.end(), [](const RawStation& s) {
         return s.section_area && *s.section_area > 0 && s.span && *s.span > 0 && s.r_over_R &&
                *s.r_over_R > 0 && *s.r_over_R <= 1;
       });
-  if (volumes_complete) {
-    const double R = rotor.radius / units_.metre_per_length;  // case units, as the spans
-    const double slack = 1e-9 * R;
-    double sum = 0.0;
-    for (const RawStation& s : stations) sum += *s.span;
-    const auto where = [&](const RawStation& s) {
-      return Where(*station_array->get(&s - stations.data())->as_table()->get("span"));
-    };
-    if (sum > R + slack) {
-      errors_.Add(Where(*station_node), path + ".station",
-                  "spans summing to at most the radius R = " + FormatNumber(R) + " " + length_unit +
-                      " (each station's strip r +- span/2 lies on the blade)",
-                  "a span sum of " + FormatNumber(sum) + " " + length_unit);
+  if (!volumes_complete) return false;
+  const double R = radius / units_.metre_per_length;  // case units, as the spans
+  const double slack = 1e-9 * R;
+  double sum = 0.0;
+  for (const RawStation& s : stations) sum += *s.span;
+  const auto where = [&](const RawStation& s) {
+    return Where(*station_array->get(&s - stations.data())->as_table()->get("span"));
+  };
+  if (sum > R + slack) {
+    errors_.Add(Where(*station_node), path + ".station",
+                "spans summing to at most the radius R = " + FormatNumber(R) + " " + length_unit +
+                    " (each station's strip r +- span/2 lies on the blade)",
+                "a span sum of " + FormatNumber(sum) + " " + length_unit);
+  }
+  std::vector<const RawStation*> order;
+  for (const RawStation& s : stations) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const RawStation* a, const RawStation* b) { return *a->r_over_R < *b->r_over_R; });
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const RawStation& s = *order[i];
+    const double r = *s.r_over_R * R, lo = r - 0.5 * *s.span, hi = r + 0.5 * *s.span;
+    const std::string strip = "[" + FormatNumber(lo) + ", " + FormatNumber(hi) + "] " + length_unit;
+    if (lo < -slack || hi > R + slack) {
+      errors_.Add(where(s), s.path + ".span",
+                  "a strip r +- span/2 within the blade [0, R = " + FormatNumber(R) + "] " + length_unit +
+                      " (r = " + FormatNumber(r) + " " + length_unit + ")",
+                  "span = " + FormatNumber(*s.span) + ", the strip " + strip);
     }
-    std::vector<const RawStation*> order;
-    for (const RawStation& s : stations) order.push_back(&s);
-    std::stable_sort(order.begin(), order.end(),
-                     [](const RawStation* a, const RawStation* b) { return *a->r_over_R < *b->r_over_R; });
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      const RawStation& s = *order[i];
-      const double r = *s.r_over_R * R, lo = r - 0.5 * *s.span, hi = r + 0.5 * *s.span;
-      const std::string strip = "[" + FormatNumber(lo) + ", " + FormatNumber(hi) + "] " + length_unit;
-      if (lo < -slack || hi > R + slack) {
+    if (i + 1 < order.size()) {
+      const RawStation& next = *order[i + 1];
+      const double next_lo = *next.r_over_R * R - 0.5 * *next.span;
+      if (hi > next_lo + slack) {
         errors_.Add(where(s), s.path + ".span",
-                    "a strip r +- span/2 within the blade [0, R = " + FormatNumber(R) + "] " + length_unit +
-                        " (r = " + FormatNumber(r) + " " + length_unit + ")",
+                    "a strip r +- span/2 that ends where " + next.path + "'s begins, at " +
+                        FormatNumber(next_lo) + " " + length_unit + " or before",
                     "span = " + FormatNumber(*s.span) + ", the strip " + strip);
-      }
-      if (i + 1 < order.size()) {
-        const RawStation& next = *order[i + 1];
-        const double next_lo = *next.r_over_R * R - 0.5 * *next.span;
-        if (hi > next_lo + slack) {
-          errors_.Add(where(s), s.path + ".span",
-                      "a strip r +- span/2 that ends where " + next.path + "'s begins, at " +
-                          FormatNumber(next_lo) + " " + length_unit + " or before",
-                      "span = " + FormatNumber(*s.span) + ", the strip " + strip);
-        }
       }
     }
   }
+  return true;
+}
 
+const RawSeries* ConfigParser::CheckOneForm(const RawSeries& flap, const RawSeries& lag,
+                                            const std::vector<RawStation>& stations) {
   // One form a rotor, like the deck's IND: all harmonics or all samples, and
   // all samples of the same length M.
   std::vector<const RawSeries*> all = {&flap, &lag};
@@ -219,6 +236,12 @@ Rotor ConfigParser::ReadRotor(const toml::table& t, int index) {
                   std::to_string(r->samples.size()) + " values");
     }
   }
+  return first;
+}
+
+void ConfigParser::ReadHeron1(const toml::table& t, const std::string& path, const RawSeries* first,
+                              const RawSeries& flap, const RawSeries& lag,
+                              const std::vector<RawStation>& stations, Rotor& rotor) {
   const bool sampled = first && first->sampled;
   rotor.form = sampled ? InputForm::kTimeHistory : InputForm::kHarmonics;
   const int samples_M = sampled ? static_cast<int>(first->samples.size()) : 0;
@@ -278,7 +301,11 @@ Rotor ConfigParser::ReadRotor(const toml::table& t, int index) {
   rotor.heron1.KSX = harmonics(KSX, "displacement_harmonics", displacements);
   rotor.heron1.K1 = harmonics(K1, "flap_harmonics", {&flap});
   rotor.heron1.K2 = harmonics(K2, "lag_harmonics", {&lag});
+}
 
+void ConfigParser::ConvertBladeData(const RawSeries& flap, const RawSeries& lag,
+                                    const std::vector<RawStation>& stations, bool volumes_complete,
+                                    Rotor& rotor) const {
   // The same conversion helpers as the deck's ToCase.
   const auto convert = [](const RawSeries& r, double factor) {
     if (!r.given) return AzimuthSeries::Constant(0.0);  // omitted: zero
@@ -300,7 +327,6 @@ Rotor ConfigParser::ReadRotor(const toml::table& t, int index) {
     }
     rotor.stations.push_back(std::move(station));
   }
-  return rotor;
 }
 
 Case ConfigParser::Parse(const std::string& text) {
@@ -317,7 +343,26 @@ Case ConfigParser::Parse(const std::string& text) {
   CheckKeys(root, "", {"title", "units", "observers", "atmosphere", "ground", "rotor", "observer_set",
                        "georeference", "flight"});
   rotor_case.title = ReadString(root, "", "title", false).value_or("");
+  ReadUnits(root);
+  if (const toml::table* atmosphere = ReadTable(root, "", "atmosphere", true)) ReadAtmosphere(*atmosphere, rotor_case);
+  if (const toml::table* ground = ReadTable(root, "", "ground", false)) ReadGround(*ground, rotor_case);
+  ReadRotors(root, rotor_case);
+  CheckDensityForThickness(root, rotor_case);
+  ReadObservers(root, rotor_case);
+  if (rotor_case.ground) CheckObserversAboveGround(rotor_case);
+  if (const toml::table* geo = ReadTable(root, "", "georeference", false)) {
+    ReadGeoreference(*geo, rotor_case);
+  }
+  if (const toml::table* flight = ReadTable(root, "", "flight", false)) ReadFlight(*flight, rotor_case);
 
+  // Key errors first: Validate's messages would only repeat them.
+  errors_.ThrowIfAny();
+  rotor_case.warnings = PlausibilityWarnings(rotor_case, units_.metre_per_length != 1.0);
+  ValidateWithWarnings(rotor_case);
+  return rotor_case;
+}
+
+void ConfigParser::ReadUnits(const toml::table& root) {
   if (const auto units = ReadString(root, "", "units", true)) {
     if (*units == "imperial") {
       units_ = InputUnits::Imperial();
@@ -327,64 +372,64 @@ Case ConfigParser::Parse(const std::string& text) {
                   "\"" + *units + "\"");
     }
   }
-  const bool si = units_.metre_per_length == 1.0;
+}
 
-  if (const toml::table* atmosphere = ReadTable(root, "", "atmosphere", true)) {
-    CheckKeys(*atmosphere, "atmosphere",
-              {"speed_of_sound", "density", "temperature", "relative_humidity", "pressure"});
-    // The air's state: temperature in deg C and pressure in kPa in either
-    // unit system. With the humidity too, ISO 9613-1 absorption applies.
-    const auto celsius = ReadNumber(*atmosphere, "atmosphere", "temperature", false, "deg C");
-    if (celsius) {
-      RequireRange(*celsius >= -60.0 && *celsius <= 60.0, *atmosphere, "temperature", "atmosphere",
-                   "a temperature from -60 to 60 deg C", *celsius);
-    }
-    const auto c = ReadNumber(*atmosphere, "atmosphere", "speed_of_sound", !celsius, si ? "m/s" : "ft/s");
-    if (c) {
-      RequireRange(*c > 0, *atmosphere, "speed_of_sound", "atmosphere", "speed_of_sound > 0", *c);
-      rotor_case.c0 = units_.Speed(*c);  // converted to m/s here
-    }
-    if (celsius) {
-      const double c_air = SpeedOfSoundInAir(*celsius + kZeroCelsiusK);
-      if (!c) {
-        rotor_case.c0 = c_air;
-      } else if (*c > 0 && std::abs(rotor_case.c0 / c_air - 1.0) > 0.005) {
-        errors_.Add(Where(*atmosphere->get("speed_of_sound")), "atmosphere.speed_of_sound",
-                    "a speed of sound within 0.5 % of the temperature's (" + FormatNumber(c_air) + " m/s at " +
-                        FormatNumber(*celsius) + " deg C, or give one of the two)",
-                    FormatNumber(rotor_case.c0) + " m/s");
-      }
-    }
-    const auto humidity = ReadNumber(*atmosphere, "atmosphere", "relative_humidity", false, "%");
-    const auto pressure = ReadNumber(*atmosphere, "atmosphere", "pressure", false, "kPa");
-    if (humidity) {
-      RequireRange(*humidity >= 0.0 && *humidity <= 100.0, *atmosphere, "relative_humidity", "atmosphere",
-                   "a relative humidity from 0 to 100 %", *humidity);
-      if (!celsius) {
-        errors_.Add(Where(*atmosphere->get("relative_humidity")), "atmosphere.relative_humidity",
-                    "atmosphere.temperature beside it (absorption needs both)", "no temperature");
-      }
-    }
-    if (pressure) {
-      RequireRange(*pressure > 0.0, *atmosphere, "pressure", "atmosphere", "a pressure > 0 kPa", *pressure);
-    }
-    if (celsius && humidity) {
-      rotor_case.air = Air{*celsius + kZeroCelsiusK, *humidity, pressure.value_or(101.325)};
-      rotor_case.air_origin = Where(*atmosphere) + ": atmosphere";
-    }
-    // Only the thickness term uses the density (then it is required, see
-    // below); the default is standard sea level.
-    rotor_case.rho0 = 1.225;
-    if (const auto rho = ReadNumber(*atmosphere, "atmosphere", "density", false,
-                                    si ? "kg/m^3" : "slug/ft^3")) {
-      RequireRange(*rho >= 0, *atmosphere, "density", "atmosphere", "density >= 0", *rho);
-      rotor_case.rho0 = units_.Density(*rho);  // converted to kg/m^3 here
-      rotor_case.density_origin = Where(*atmosphere->get("density")) + ": atmosphere.density";
+void ConfigParser::ReadAtmosphere(const toml::table& atmosphere, Case& rotor_case) {
+  const bool si = units_.metre_per_length == 1.0;
+  CheckKeys(atmosphere, "atmosphere",
+            {"speed_of_sound", "density", "temperature", "relative_humidity", "pressure"});
+  // The air's state: temperature in deg C and pressure in kPa in either
+  // unit system. With the humidity too, ISO 9613-1 absorption applies.
+  const auto celsius = ReadNumber(atmosphere, "atmosphere", "temperature", false, "deg C");
+  if (celsius) {
+    RequireRange(*celsius >= -60.0 && *celsius <= 60.0, atmosphere, "temperature", "atmosphere",
+                 "a temperature from -60 to 60 deg C", *celsius);
+  }
+  const auto c = ReadNumber(atmosphere, "atmosphere", "speed_of_sound", !celsius, si ? "m/s" : "ft/s");
+  if (c) {
+    RequireRange(*c > 0, atmosphere, "speed_of_sound", "atmosphere", "speed_of_sound > 0", *c);
+    rotor_case.c0 = units_.Speed(*c);  // converted to m/s here
+  }
+  if (celsius) {
+    const double c_air = SpeedOfSoundInAir(*celsius + kZeroCelsiusK);
+    if (!c) {
+      rotor_case.c0 = c_air;
+    } else if (*c > 0 && std::abs(rotor_case.c0 / c_air - 1.0) > 0.005) {
+      errors_.Add(Where(*atmosphere.get("speed_of_sound")), "atmosphere.speed_of_sound",
+                  "a speed of sound within 0.5 % of the temperature's (" + FormatNumber(c_air) + " m/s at " +
+                      FormatNumber(*celsius) + " deg C, or give one of the two)",
+                  FormatNumber(rotor_case.c0) + " m/s");
     }
   }
+  const auto humidity = ReadNumber(atmosphere, "atmosphere", "relative_humidity", false, "%");
+  const auto pressure = ReadNumber(atmosphere, "atmosphere", "pressure", false, "kPa");
+  if (humidity) {
+    RequireRange(*humidity >= 0.0 && *humidity <= 100.0, atmosphere, "relative_humidity", "atmosphere",
+                 "a relative humidity from 0 to 100 %", *humidity);
+    if (!celsius) {
+      errors_.Add(Where(*atmosphere.get("relative_humidity")), "atmosphere.relative_humidity",
+                  "atmosphere.temperature beside it (absorption needs both)", "no temperature");
+    }
+  }
+  if (pressure) {
+    RequireRange(*pressure > 0.0, atmosphere, "pressure", "atmosphere", "a pressure > 0 kPa", *pressure);
+  }
+  if (celsius && humidity) {
+    rotor_case.air = Air{*celsius + kZeroCelsiusK, *humidity, pressure.value_or(101.325)};
+    rotor_case.air_origin = Where(atmosphere) + ": atmosphere";
+  }
+  // Only the thickness term uses the density (then it is required, see
+  // below); the default is standard sea level.
+  rotor_case.rho0 = 1.225;
+  if (const auto rho = ReadNumber(atmosphere, "atmosphere", "density", false,
+                                  si ? "kg/m^3" : "slug/ft^3")) {
+    RequireRange(*rho >= 0, atmosphere, "density", "atmosphere", "density >= 0", *rho);
+    rotor_case.rho0 = units_.Density(*rho);  // converted to kg/m^3 here
+    rotor_case.density_origin = Where(*atmosphere.get("density")) + ": atmosphere.density";
+  }
+}
 
-  if (const toml::table* ground = ReadTable(root, "", "ground", false)) ReadGround(*ground, rotor_case);
-
+void ConfigParser::ReadRotors(const toml::table& root, Case& rotor_case) {
   const toml::node* rotors = root.get("rotor");
   if (!rotors) {
     errors_.Add(file_, "rotor", "one or more [[rotor]] tables", "no such key");
@@ -395,7 +440,10 @@ Case ConfigParser::Parse(const std::string& text) {
     for (std::size_t i = 0; i < array.size(); ++i)
       rotor_case.rotors.push_back(ReadRotor(*array.get(i)->as_table(), static_cast<int>(i)));
   }
+}
 
+void ConfigParser::CheckDensityForThickness(const toml::table& root, const Case& rotor_case) {
+  const bool si = units_.metre_per_length == 1.0;
   // The thickness term needs the air density: given, and > 0.
   for (std::size_t h = 0; h < rotor_case.rotors.size(); ++h) {
     if (!rotor_case.rotors[h].HasVolumes()) continue;
@@ -411,7 +459,9 @@ Case ConfigParser::Parse(const std::string& text) {
     }
     break;
   }
+}
 
+void ConfigParser::ReadObservers(const toml::table& root, Case& rotor_case) {
   const toml::node* observers = root.get("observers");
   const toml::node* sets = root.get("observer_set");
   if (!observers && !sets) {
@@ -445,17 +495,6 @@ Case ConfigParser::Parse(const std::string& text) {
         ReadObserverSet(*array.get(i)->as_table(), static_cast<int>(i), rotor_case);
     }
   }
-  if (rotor_case.ground) CheckObserversAboveGround(rotor_case);
-  if (const toml::table* geo = ReadTable(root, "", "georeference", false)) {
-    ReadGeoreference(*geo, rotor_case);
-  }
-  if (const toml::table* flight = ReadTable(root, "", "flight", false)) ReadFlight(*flight, rotor_case);
-
-  // Key errors first: Validate's messages would only repeat them.
-  errors_.ThrowIfAny();
-  rotor_case.warnings = PlausibilityWarnings(rotor_case, units_.metre_per_length != 1.0);
-  ValidateWithWarnings(rotor_case);
-  return rotor_case;
 }
 
 void ConfigParser::ReadGround(const toml::table& table, Case& rotor_case) {
