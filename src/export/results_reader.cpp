@@ -255,12 +255,8 @@ void ReadGeoreference(const ResultsFile& file, hid_t group, hid_t dataset, Field
   field.georeferenced = true;
 }
 
-}  // namespace
-
-Field ReadField(const ExportOptions& options) {
-  QuietHdf5 quiet;
-  const ResultsFile file(options.input_h5);
-  Field field;
+// The level options' combinations (--level, --source, --harmonic), before the file is read.
+void CheckLevelOptions(const ExportOptions& options) {
   // sel_a, sel_z, lasmax, lafmax: a flyover file's metrics (one per point, no source).
   const bool exposure = options.level == "sel_a" || options.level == "sel_z" || options.level == "lasmax" ||
                         options.level == "lafmax";
@@ -281,13 +277,15 @@ Field ReadField(const ExportOptions& options) {
     ThrowInputError("--harmonic", "", "a harmonic number k >= 1 with --level spl",
                     options.harmonic == 0 ? "none" : std::to_string(options.harmonic));
   }
-  field.title = file.StringAttribute(file.root(), "/", "title").value_or("");
-  field.set = ChooseSet(file, options.set);
-  const std::string where = "/" + field.set;
-  Hdf5Handle group = file.OpenGroup(field.set);
+}
 
+// The source and the variable of field.set that `options` name: sets
+// field.source and field.variable, returns the variable's name in the group.
+std::string ChooseVariable(const ResultsFile& file, hid_t group, const ExportOptions& options, Field& field) {
+  const std::string where = "/" + field.set;
+  const bool spl = options.level == "spl";
   const std::vector<std::string> sources =
-      SplitList(file.StringAttribute(group.get(), where, "sources").value_or(""));
+      SplitList(file.StringAttribute(group, where, "sources").value_or(""));
   field.source = options.source;
   std::string name;
   if (spl) {
@@ -314,65 +312,82 @@ Field ReadField(const ExportOptions& options) {
                         (spl ? "" : " or total"),
                     Quoted(field.source) + " (no variable " + field.variable + ")");
   }
-  if (!file.IsDataset(group.get(), name)) {
+  if (!file.IsDataset(group, name)) {
     ThrowInputError(file.path(), field.variable, "the variable " + name + " in " + where,
                     "no such variable");
   }
+  return name;
+}
+
+// The grid's coordinate variables x and y, non-empty.
+void ReadGridAxes(const ResultsFile& file, hid_t group, Field& field) {
+  const std::string where = "/" + field.set;
   for (const char* axis : {"x", "y"}) {
-    if (!file.IsDataset(group.get(), axis)) {
+    if (!file.IsDataset(group, axis)) {
       ThrowInputError(file.path(), where + "/" + axis, "the grid's coordinate variable " +
                       std::string(axis), "no such variable");
     }
   }
-  field.x = file.Read1D(group.get(), where, "x");
-  field.y = file.Read1D(group.get(), where, "y");
-  const hsize_t nx = field.x.size(), ny = field.y.size();
-  if (nx == 0 || ny == 0) file.Fail(where, "empty grid");
+  field.x = file.Read1D(group, where, "x");
+  field.y = file.Read1D(group, where, "y");
+  if (field.x.empty() || field.y.empty()) file.Fail(where, "empty grid");
+}
 
-  Hdf5Handle dataset = file.OpenDataset(group.get(), where, name);
-  const auto shape = file.Shape(dataset.get());
-  int plane = -1;
-  if (spl) {
-    if (shape.size() != 3 || shape[1] != ny || shape[2] != nx) {
-      file.Fail(field.variable, "expected shape (harmonic, y, x) = (K, " + std::to_string(ny) +
-                                ", " + std::to_string(nx) + ")");
+// The plane of an spl variable (harmonic, y, x) that holds options.harmonic;
+// checks a level variable's shape (y, x) and returns -1 for it.
+int ChoosePlane(const ResultsFile& file, hid_t group, hid_t dataset, const ExportOptions& options, Field& field) {
+  const std::string where = "/" + field.set;
+  const hsize_t nx = field.x.size(), ny = field.y.size();
+  const auto shape = file.Shape(dataset);
+  if (options.level != "spl") {
+    if (shape.size() != 2 || shape[0] != ny || shape[1] != nx) {
+      file.Fail(field.variable, "expected shape (y, x) = (" + std::to_string(ny) + ", " +
+                                std::to_string(nx) + ")");
     }
-    if (!file.IsDataset(group.get(), "harmonic")) {
-      ThrowInputError(file.path(), where + "/harmonic", "the coordinate variable harmonic",
-                      "no such variable");
-    }
-    const std::vector<double> harmonics = file.Read1D(group.get(), where, "harmonic");
-    if (harmonics.size() != shape[0]) {
-      file.Fail(field.variable, "its harmonic dimension does not match " + where + "/harmonic");
-    }
-    for (std::size_t i = 0; i < harmonics.size(); ++i) {
-      if (harmonics[i] == options.harmonic) plane = static_cast<int>(i);
-    }
-    std::string range = "none";
-    if (!harmonics.empty()) {
-      range = FormatNumber(*std::min_element(harmonics.begin(), harmonics.end())) + ".." +
-              FormatNumber(*std::max_element(harmonics.begin(), harmonics.end()));
-    }
-    if (plane < 0) {
-      ThrowInputError(file.path(), field.variable + ": --harmonic",
-                      "a harmonic number in " + where + "/harmonic (" + range + ")",
-                      std::to_string(options.harmonic) + " (out of range)");
-    }
-    const auto computed =
-        file.ScalarAttribute(group.get(), where, field.source + "_num_harmonics");
-    if (computed && options.harmonic > *computed) {
-      ThrowInputError(file.path(), field.variable + ": --harmonic",
-                      "a harmonic that " + field.source + " has (" + field.source +
-                          "_num_harmonics = " + FormatNumber(*computed) + ")",
-                      std::to_string(options.harmonic) + " (out of range)");
-    }
-    field.harmonic = options.harmonic;
-  } else if (shape.size() != 2 || shape[0] != ny || shape[1] != nx) {
-    file.Fail(field.variable, "expected shape (y, x) = (" + std::to_string(ny) + ", " +
-                              std::to_string(nx) + ")");
+    return -1;
   }
-  field.values = file.ReadPlane(dataset.get(), field.variable, plane, ny, nx);
-  if (auto fill = file.ScalarAttribute(dataset.get(), field.variable, "_FillValue")) {
+  if (shape.size() != 3 || shape[1] != ny || shape[2] != nx) {
+    file.Fail(field.variable, "expected shape (harmonic, y, x) = (K, " + std::to_string(ny) +
+                              ", " + std::to_string(nx) + ")");
+  }
+  if (!file.IsDataset(group, "harmonic")) {
+    ThrowInputError(file.path(), where + "/harmonic", "the coordinate variable harmonic",
+                    "no such variable");
+  }
+  const std::vector<double> harmonics = file.Read1D(group, where, "harmonic");
+  if (harmonics.size() != shape[0]) {
+    file.Fail(field.variable, "its harmonic dimension does not match " + where + "/harmonic");
+  }
+  int plane = -1;
+  for (std::size_t i = 0; i < harmonics.size(); ++i) {
+    if (harmonics[i] == options.harmonic) plane = static_cast<int>(i);
+  }
+  std::string range = "none";
+  if (!harmonics.empty()) {
+    range = FormatNumber(*std::min_element(harmonics.begin(), harmonics.end())) + ".." +
+            FormatNumber(*std::max_element(harmonics.begin(), harmonics.end()));
+  }
+  if (plane < 0) {
+    ThrowInputError(file.path(), field.variable + ": --harmonic",
+                    "a harmonic number in " + where + "/harmonic (" + range + ")",
+                    std::to_string(options.harmonic) + " (out of range)");
+  }
+  const auto computed = file.ScalarAttribute(group, where, field.source + "_num_harmonics");
+  if (computed && options.harmonic > *computed) {
+    ThrowInputError(file.path(), field.variable + ": --harmonic",
+                    "a harmonic that " + field.source + " has (" + field.source +
+                        "_num_harmonics = " + FormatNumber(*computed) + ")",
+                    std::to_string(options.harmonic) + " (out of range)");
+  }
+  field.harmonic = options.harmonic;
+  return plane;
+}
+
+// The values of `plane` (-1: the whole 2-D variable), their fill value,
+// units and long name; at least one defined value.
+void ReadValues(const ResultsFile& file, hid_t dataset, int plane, const ExportOptions& options, Field& field) {
+  field.values = file.ReadPlane(dataset, field.variable, plane, field.y.size(), field.x.size());
+  if (auto fill = file.ScalarAttribute(dataset, field.variable, "_FillValue")) {
     field.fill = *fill;
   }
   bool any = false;
@@ -384,9 +399,26 @@ Field ReadField(const ExportOptions& options) {
     ThrowInputError(file.path(), field.variable, "at least one defined value",
                     "_FillValue at every point");
   }
-  field.units = file.StringAttribute(dataset.get(), field.variable, "units")
+  field.units = file.StringAttribute(dataset, field.variable, "units")
                     .value_or(options.level == "dba" ? "dB(A)" : "dB");
-  field.long_name = file.StringAttribute(dataset.get(), field.variable, "long_name").value_or("");
+  field.long_name = file.StringAttribute(dataset, field.variable, "long_name").value_or("");
+}
+
+}  // namespace
+
+Field ReadField(const ExportOptions& options) {
+  QuietHdf5 quiet;
+  const ResultsFile file(options.input_h5);
+  CheckLevelOptions(options);
+  Field field;
+  field.title = file.StringAttribute(file.root(), "/", "title").value_or("");
+  field.set = ChooseSet(file, options.set);
+  Hdf5Handle group = file.OpenGroup(field.set);
+  const std::string name = ChooseVariable(file, group.get(), options, field);
+  ReadGridAxes(file, group.get(), field);
+  Hdf5Handle dataset = file.OpenDataset(group.get(), "/" + field.set, name);
+  const int plane = ChoosePlane(file, group.get(), dataset.get(), options, field);
+  ReadValues(file, dataset.get(), plane, options, field);
   ReadGeoreference(file, group.get(), dataset.get(), field);
   return field;
 }

@@ -83,6 +83,21 @@ class ConfigParser : private TomlKeyReader {
   void ReadGeoreference(const toml::table& table, Case& rotor_case);
   // [flight] (flight_reader.cpp), after the rotors and observers are read.
   void ReadFlight(const toml::table& table, Case& rotor_case);
+  // Each straight leg of a path: its name and where it was given, for messages.
+  struct LegLabels {
+    std::vector<std::string> names, wheres;
+  };
+  // The speed at `path` (else |hub_velocity| of rotor 1 of `rotors`), in m/s.
+  std::optional<double> ReadSpeed(const toml::table& table, const std::string& path,
+                                  const std::vector<Rotor>& rotors, const std::string& rotors_name);
+  // [[flight.leg]] (`legs`) or [flight] waypoints and speed: false when not read.
+  bool ReadLegs(const toml::table& table, const toml::node& legs, const Case& rotor_case, Flight& flight,
+                LegLabels& labels);
+  bool ReadPath(const toml::table& table, const Case& rotor_case, Flight& flight, LegLabels& labels);
+  // Each state flown: below Mach 0.95 and steady.
+  void CheckStatesFlown(const Flight& flight, const Case& rotor_case);
+  // Level legs over a ground; no observer within 0.5 R of the path.
+  void CheckLegs(const Flight& flight, const LegLabels& labels, const Case& rotor_case);
   // `waypoints` at `path` in m, >= 2, none equal to the one before; the first
   // snapped onto `join` (the previous leg's end) when within 1 mm of it.
   std::optional<std::vector<Vec3>> ReadWaypoints(const toml::table& table, const std::string& path,

@@ -155,96 +155,107 @@ std::shared_ptr<const Case> ConfigParser::ReadLegCase(const toml::table& table, 
   return std::make_shared<const Case>(std::move(leg));
 }
 
+std::optional<double> ConfigParser::ReadSpeed(const toml::table& t, const std::string& path,
+                                              const std::vector<Rotor>& rotors, const std::string& rotors_name) {
+  const std::string length_unit = units_.metre_per_length == 1.0 ? "m" : "ft";
+  if (const auto speed = ReadNumber(t, path, "speed", false, length_unit + "/s")) {
+    RequireRange(*speed > 0, t, "speed", path, "a speed > 0 " + length_unit + "/s", *speed);
+    if (!(*speed > 0)) return std::nullopt;
+    return units_.Speed(*speed);  // converted to m/s here
+  }
+  if (t.contains("speed") || rotors.empty()) return std::nullopt;
+  const double speed = Norm(rotors[0].hub_velocity);
+  if (speed == 0.0) {
+    errors_.Add(Where(t), path + ".speed",
+                "a speed > 0 (without it, |hub_velocity| of rotor 1; rotor[0]" + rotors_name + " hovers)",
+                "no such key");
+    return std::nullopt;
+  }
+  return speed;
+}
+
+bool ConfigParser::ReadLegs(const toml::table& table, const toml::node& stages, const Case& rotor_case,
+                            Flight& flight, LegLabels& labels) {
+  const toml::array* array = stages.as_array();
+  if (!stages.is_array_of_tables() || array->empty()) {
+    errors_.Add(Where(stages), "flight.leg", "an array of tables ([[flight.leg]])", Describe(stages));
+    return false;
+  }
+  bool ok = true;
+  for (const char* key : {"waypoints", "speed"}) {
+    if (table.contains(key)) {
+      errors_.Add(Where(*table.get(key)), std::string("flight.") + key,
+                  "either [flight] waypoints and speed or [[flight.leg]] tables (each with its own)",
+                  "both");
+      ok = false;
+    }
+  }
+  for (std::size_t s = 0; s < array->size(); ++s) {
+    const toml::table& t = *array->get(s)->as_table();
+    const std::string path = "flight.leg[" + std::to_string(s) + "]";
+    CheckKeys(t, path, {"waypoints", "speed", "case"});
+    FlightStage stage;
+    stage.origin = Where(t) + ": " + path;
+    const Vec3* join = flight.stages.empty() ? nullptr : &flight.stages.back().waypoints.back();
+    const auto points = ReadWaypoints(t, path, join, "flight.leg[" + std::to_string(s - 1) + "]");
+    stage.state = ReadLegCase(t, path, rotor_case);
+    const bool own = t.contains("case");
+    const auto speed = (own && !stage.state) ? std::nullopt
+                       : ReadSpeed(t, path, stage.state ? stage.state->rotors : rotor_case.rotors,
+                                   own ? " of its case" : "");
+    if (!speed || (own && !stage.state)) ok = false;
+    if (!points) {
+      ok = false;
+      break;  // the next leg would join nothing
+    }
+    stage.waypoints = *points;
+    stage.speed = speed.value_or(0.0);
+    for (std::size_t i = 0; i + 1 < stage.waypoints.size(); ++i) {
+      labels.names.push_back(path + ".waypoints[" + std::to_string(i) + "] -> [" + std::to_string(i + 1) + "]");
+      labels.wheres.push_back(Where(*t.get("waypoints")));
+    }
+    flight.waypoints.insert(flight.waypoints.end(), stage.waypoints.begin() + (join ? 1 : 0), stage.waypoints.end());
+    flight.stages.push_back(std::move(stage));
+  }
+  if (!ok) return false;
+  flight.speed = flight.stages[0].speed;
+  flight.waypoints_origin = labels.wheres[0];
+  return true;
+}
+
+bool ConfigParser::ReadPath(const toml::table& table, const Case& rotor_case, Flight& flight, LegLabels& labels) {
+  const auto points = ReadWaypoints(table, "flight", nullptr, "");
+  const auto speed = ReadSpeed(table, "flight", rotor_case.rotors, "");
+  if (!points || !speed) return false;
+  flight.waypoints = *points;
+  flight.speed = *speed;
+  flight.waypoints_origin = Where(*table.get("waypoints"));
+  for (std::size_t i = 0; i + 1 < flight.waypoints.size(); ++i) {
+    labels.names.push_back("flight.waypoints[" + std::to_string(i) + "] -> [" + std::to_string(i + 1) + "]");
+    labels.wheres.push_back(flight.waypoints_origin);
+  }
+  return true;
+}
+
 void ConfigParser::ReadFlight(const toml::table& table, Case& rotor_case) {
   if (leg_case_depth > 0) {
     errors_.Add(Where(table), "flight", "no [flight] in a leg's case (only its rotors fly the leg)", "a [flight] table");
     return;
   }
   CheckKeys(table, "flight", {"waypoints", "speed", "leg"});
-  const std::string length_unit = units_.metre_per_length == 1.0 ? "m" : "ft";
   Flight flight;
   flight.origin = Where(table) + ": flight";
-  const Rotor* rotor = rotor_case.rotors.empty() ? nullptr : &rotor_case.rotors[0];
-  // The speed at `path` (else |hub_velocity| of rotor 1 of `rotors`), in m/s.
-  const auto read_speed = [&](const toml::table& t, const std::string& path, const std::vector<Rotor>& rotors,
-                              const std::string& rotors_name) -> std::optional<double> {
-    if (const auto speed = ReadNumber(t, path, "speed", false, length_unit + "/s")) {
-      RequireRange(*speed > 0, t, "speed", path, "a speed > 0 " + length_unit + "/s", *speed);
-      if (!(*speed > 0)) return std::nullopt;
-      return units_.Speed(*speed);  // converted to m/s here
-    }
-    if (t.contains("speed") || rotors.empty()) return std::nullopt;
-    const double speed = Norm(rotors[0].hub_velocity);
-    if (speed == 0.0) {
-      errors_.Add(Where(t), path + ".speed",
-                  "a speed > 0 (without it, |hub_velocity| of rotor 1; rotor[0]" + rotors_name + " hovers)",
-                  "no such key");
-      return std::nullopt;
-    }
-    return speed;
-  };
-  // Per leg of the path: its name and where it was given, for messages.
-  std::vector<std::string> leg_names, leg_wheres;
-  bool ok = true;
+  LegLabels labels;
   const toml::node* stages = table.get("leg");
-  if (stages != nullptr) {
-    const toml::array* array = stages->as_array();
-    if (!stages->is_array_of_tables() || array->empty()) {
-      errors_.Add(Where(*stages), "flight.leg", "an array of tables ([[flight.leg]])", Describe(*stages));
-      return;
-    }
-    for (const char* key : {"waypoints", "speed"}) {
-      if (table.contains(key)) {
-        errors_.Add(Where(*table.get(key)), std::string("flight.") + key,
-                    "either [flight] waypoints and speed or [[flight.leg]] tables (each with its own)",
-                    "both");
-        ok = false;
-      }
-    }
-    for (std::size_t s = 0; s < array->size(); ++s) {
-      const toml::table& t = *array->get(s)->as_table();
-      const std::string path = "flight.leg[" + std::to_string(s) + "]";
-      CheckKeys(t, path, {"waypoints", "speed", "case"});
-      FlightStage stage;
-      stage.origin = Where(t) + ": " + path;
-      const Vec3* join = flight.stages.empty() ? nullptr : &flight.stages.back().waypoints.back();
-      const auto points = ReadWaypoints(t, path, join, "flight.leg[" + std::to_string(s - 1) + "]");
-      stage.state = ReadLegCase(t, path, rotor_case);
-      const bool own = t.contains("case");
-      const auto speed = (own && !stage.state) ? std::nullopt
-                         : read_speed(t, path, stage.state ? stage.state->rotors : rotor_case.rotors,
-                                      own ? " of its case" : "");
-      if (!speed || (own && !stage.state)) ok = false;
-      if (!points) {
-        ok = false;
-        break;  // the next leg would join nothing
-      }
-      stage.waypoints = *points;
-      stage.speed = speed.value_or(0.0);
-      for (std::size_t i = 0; i + 1 < stage.waypoints.size(); ++i) {
-        leg_names.push_back(path + ".waypoints[" + std::to_string(i) + "] -> [" + std::to_string(i + 1) + "]");
-        leg_wheres.push_back(Where(*t.get("waypoints")));
-      }
-      flight.waypoints.insert(flight.waypoints.end(), stage.waypoints.begin() + (join ? 1 : 0), stage.waypoints.end());
-      flight.stages.push_back(std::move(stage));
-    }
-    if (!ok) return;
-    flight.speed = flight.stages[0].speed;
-    flight.waypoints_origin = leg_wheres[0];
-  } else {
-    const auto points = ReadWaypoints(table, "flight", nullptr, "");
-    const auto speed = read_speed(table, "flight", rotor_case.rotors, "");
-    if (!points || !speed) return;
-    flight.waypoints = *points;
-    flight.speed = *speed;
-    flight.waypoints_origin = Where(*table.get("waypoints"));
-    for (std::size_t i = 0; i + 1 < flight.waypoints.size(); ++i) {
-      leg_names.push_back("flight.waypoints[" + std::to_string(i) + "] -> [" + std::to_string(i + 1) + "]");
-      leg_wheres.push_back(flight.waypoints_origin);
-    }
-  }
-  if (rotor == nullptr) return;
+  const bool read = stages != nullptr ? ReadLegs(table, *stages, rotor_case, flight, labels)
+                                      : ReadPath(table, rotor_case, flight, labels);
+  if (!read || rotor_case.rotors.empty()) return;
+  CheckStatesFlown(flight, rotor_case);
+  CheckLegs(flight, labels, rotor_case);
+  rotor_case.flight = std::move(flight);
+}
 
+void ConfigParser::CheckStatesFlown(const Flight& flight, const Case& rotor_case) {
   const double c0 = rotor_case.c0;
   // Per state flown: where it is named, its speed and its rotors.
   struct State {
@@ -269,12 +280,15 @@ void ConfigParser::ReadFlight(const toml::table& table, Case& rotor_case) {
       }
     }
   }
+}
+
+void ConfigParser::CheckLegs(const Flight& flight, const LegLabels& labels, const Case& rotor_case) {
   const std::vector<FlightLeg> legs = flight.Legs();
   for (std::size_t l = 0; l < legs.size(); ++l) {
     // The observers move with the hub over a ground plane only in level
     // flight (as for a case's own vertical hub velocity).
     if (rotor_case.ground && !legs[l].Level()) {
-      errors_.Add(leg_wheres[l], leg_names[l], "level legs over [ground] (ground reflection needs level flight)",
+      errors_.Add(labels.wheres[l], labels.names[l], "level legs over [ground] (ground reflection needs level flight)",
                   "a leg climbing from Z = " + FormatNumber(legs[l].start[2]) + " m to Z = " +
                       FormatNumber(legs[l].end[2]) + " m");
     }
@@ -282,7 +296,7 @@ void ConfigParser::ReadFlight(const toml::table& table, Case& rotor_case) {
   // No observer within 0.5 R of the path (the run checks every blade
   // station against the observers as well): per leg and set, the closest
   // offender is named. Every leg flies rotors of this radius.
-  const double limit = 0.5 * rotor->radius;
+  const double limit = 0.5 * rotor_case.rotors[0].radius;
   const std::vector<ObserverSet> sets = RunSets(rotor_case);
   for (std::size_t l = 0; l < legs.size(); ++l) {
     for (std::size_t si = 0; si < sets.size(); ++si) {
@@ -299,12 +313,11 @@ void ConfigParser::ReadFlight(const toml::table& table, Case& rotor_case) {
       }
       if (closest < limit) {
         const auto [who, where] = NameObserver(rotor_case, set, plain, which);
-        errors_.Add(leg_wheres[l], leg_names[l], "a path at least 0.5 R = " + FormatNumber(limit) + " m from every observer",
+        errors_.Add(labels.wheres[l], labels.names[l], "a path at least 0.5 R = " + FormatNumber(limit) + " m from every observer",
                     FormatNumber(closest) + " m from " + who + " (" + where + ")");
       }
     }
   }
-  rotor_case.flight = std::move(flight);
 }
 
 }  // namespace heron
