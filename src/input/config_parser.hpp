@@ -107,6 +107,9 @@ class ConfigParser : private TomlKeyReader {
                                           const Case& rotor_case);
 
   InputUnits units_;
+  // The reader's warnings (legal values that are almost certainly a
+  // mistake), before the case's plausibility warnings.
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace heron

@@ -357,7 +357,9 @@ Case ConfigParser::Parse(const std::string& text) {
 
   // Key errors first: Validate's messages would only repeat them.
   errors_.ThrowIfAny();
-  rotor_case.warnings = PlausibilityWarnings(rotor_case, units_.metre_per_length != 1.0);
+  rotor_case.warnings = warnings_;
+  for (std::string& w : PlausibilityWarnings(rotor_case, units_.metre_per_length != 1.0))
+    rotor_case.warnings.push_back(std::move(w));
   ValidateWithWarnings(rotor_case);
   return rotor_case;
 }
@@ -410,9 +412,21 @@ void ConfigParser::ReadAtmosphere(const toml::table& atmosphere, Case& rotor_cas
       errors_.Add(Where(*atmosphere.get("relative_humidity")), "atmosphere.relative_humidity",
                   "atmosphere.temperature beside it (absorption needs both)", "no temperature");
     }
+    // A fraction where a percentage belongs: 0.7 runs as 0.7 %, not 70 %.
+    if (*humidity > 0.0 && *humidity <= 1.0) {
+      warnings_.push_back(Where(*atmosphere.get("relative_humidity")) + ": atmosphere.relative_humidity = " +
+                          FormatNumber(*humidity) + " is read in % (0 to 100), so the air is almost dry: did you mean " +
+                          FormatDouble(*humidity * 100.0, "%.6g") + " %?");
+    }
   }
   if (pressure) {
     RequireRange(*pressure > 0.0, atmosphere, "pressure", "atmosphere", "a pressure > 0 kPa", *pressure);
+    // The pressure enters only the absorption, which needs the humidity.
+    if (!humidity) {
+      warnings_.push_back(Where(*atmosphere.get("pressure")) + ": atmosphere.pressure = " + FormatNumber(*pressure) +
+                          " kPa is unused: without atmosphere.relative_humidity (and temperature) there is no "
+                          "absorption, the only use of the pressure");
+    }
   }
   if (celsius && humidity) {
     rotor_case.air = Air{*celsius + kZeroCelsiusK, *humidity, pressure.value_or(101.325)};

@@ -432,6 +432,47 @@ TEST(ConfigReader, RejectsAirOutsideItsRanges) {
                   "atmosphere.pressure: expected a pressure > 0 kPa, found 0");
 }
 
+// The warnings of `c` that contain `substring`.
+int CountWarnings(const Case& c, const std::string& substring) {
+  int n = 0;
+  for (const std::string& w : c.warnings) n += w.find(substring) != std::string::npos;
+  return n;
+}
+
+TEST(ConfigReader, WarnsOfAHumidityGivenAsAFraction) {
+  const Case c = ParseConfig(Replace(kSmall, "speed_of_sound = 1117.0", "temperature = 15.0\nrelative_humidity = 0.7"),
+                             "case.toml");
+  ASSERT_TRUE(c.air.has_value());
+  EXPECT_DOUBLE_EQ(c.air->relative_humidity_pct, 0.7) << "still run as given";
+  EXPECT_EQ(CountWarnings(c, "case.toml:5:21: atmosphere.relative_humidity = 0.7 is read in % (0 to 100), so the air "
+                             "is almost dry: did you mean 70 %?"),
+            1);
+  EXPECT_EQ(CountWarnings(ParseConfig(Replace(kSmall, "speed_of_sound = 1117.0",
+                                              "temperature = 15.0\nrelative_humidity = 1.0"), "case.toml"),
+                          "did you mean 100 %?"),
+            1);
+  // A real percentage, and dry air (0 %), draw no warning.
+  for (const char* rh : {"70.0", "1.5", "0.0"}) {
+    const Case ok = ParseConfig(Replace(kSmall, "speed_of_sound = 1117.0",
+                                        std::string("temperature = 15.0\nrelative_humidity = ") + rh),
+                                "case.toml");
+    EXPECT_EQ(CountWarnings(ok, "relative_humidity"), 0) << rh;
+  }
+}
+
+TEST(ConfigReader, WarnsOfAPressureUnusedWithoutHumidity) {
+  const Case c = ParseConfig(Replace(kSmall, "speed_of_sound = 1117.0", "temperature = 15.0\npressure = 95.0"),
+                             "case.toml");
+  EXPECT_FALSE(c.air.has_value());
+  EXPECT_EQ(CountWarnings(c, "case.toml:5:12: atmosphere.pressure = 95 kPa is unused: without "
+                             "atmosphere.relative_humidity (and temperature) there is no absorption"),
+            1);
+  const Case with = ParseConfig(Replace(kSmall, "speed_of_sound = 1117.0",
+                                        "temperature = 15.0\nrelative_humidity = 70.0\npressure = 95.0"),
+                                "case.toml");
+  EXPECT_EQ(CountWarnings(with, "pressure"), 0) << "with the humidity the pressure is used";
+}
+
 TEST(ConfigReader, RigidGroundIsReadInCaseUnits) {
   const Case c = ParseConfig(kSmall + "[ground]\ntype = \"rigid\"\nheight = -10.0\n", "case.toml");
   ASSERT_TRUE(c.ground.has_value()) << "type = \"rigid\" expected a ground plane";
