@@ -4,8 +4,14 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdlib>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
 
 #include "acoustics/diagnostics.hpp"
 #include "acoustics/evaluator.hpp"
@@ -17,17 +23,34 @@
 namespace heron {
 namespace {
 
+// HERON_GRAIN as a grain: a positive whole number, nothing else; nullopt
+// for anything else (refused by ValidateGrainSize).
+std::optional<std::size_t> ParseGrain(std::string_view text) {
+  std::size_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || value == 0) return std::nullopt;
+  return value;
+}
+
 // Observers per Phase II task; HERON_GRAIN overrides it (for measuring).
 std::size_t GrainSize() {
   static const std::size_t grain = [] {
+    ValidateGrainSize();
     const char* text = std::getenv("HERON_GRAIN");
-    const long value = text ? std::atol(text) : 0;
-    return value > 0 ? static_cast<std::size_t>(value) : std::size_t{8};
+    return text ? *ParseGrain(text) : std::size_t{8};
   }();
   return grain;
 }
 
 }  // namespace
+
+void ValidateGrainSize() {
+  const char* text = std::getenv("HERON_GRAIN");
+  if (text != nullptr && !ParseGrain(text)) {
+    throw std::invalid_argument("expected a positive whole number, found \"" + std::string(text) + "\"");
+  }
+}
 
 Footprint EvaluateObservers(const Case& rc, const PhaseOne& phase_one,
                             std::span<const Vec3> positions, const ObserverNamer& name_of, int threads) {

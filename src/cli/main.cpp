@@ -21,6 +21,7 @@
 #include "cli/run_command.hpp"
 #include "cli/sweep_command.hpp"
 #include "heron/acoustics/acoustics.hpp"
+#include "heron/acoustics/evaluate.hpp"
 #include "heron/base/error.hpp"
 #include "heron/base/memory.hpp"
 #include "heron/base/output_file.hpp"
@@ -91,6 +92,15 @@ int main(int argc, char** argv) {
       if (rank == 0) std::cerr << "heron: error: environment variable HERON_SIMD: " << e.what() << "\n";
       return 2;
     }
+  }
+
+  // HERON_GRAIN sets the observers per Phase II task (for measuring); any
+  // value but a positive whole number is refused before any work.
+  try {
+    heron::ValidateGrainSize();
+  } catch (const std::invalid_argument& e) {
+    if (rank == 0) std::cerr << "heron: error: environment variable HERON_GRAIN: " << e.what() << "\n";
+    return 2;
   }
 
   // A test-only hook (src/test_hold.hpp); refused here, before any work,

@@ -246,6 +246,33 @@ TEST_F(Cli, UnknownSimdLevelIsRefusedNamingTheVariable) {
   EXPECT_TRUE(WorkFiles().empty()) << "nothing may be written";
 }
 
+// HERON_GRAIN (observers per Phase II task) is a positive whole number or
+// refused before anything runs; a valid one changes no result.
+TEST_F(Cli, UnparsableGrainIsRefusedNamingTheVariableAndTheValue) {
+  for (const std::string value : {"abc", "0", "-4", "8x", "2.5", ""}) {
+    const std::string command = "cd " + Quote(work()) + " && HERON_GRAIN=" + Quote(value) + " " +
+                                Quote(HERON_EXECUTABLE) + " run " + kH151 + " --csv out.csv 2>" +
+                                Quote(base_ / "grain.err");
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << value;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << value;
+    EXPECT_EQ(ReadFile(base_ / "grain.err"),
+              "heron: error: environment variable HERON_GRAIN: expected a positive whole number, found \"" + value +
+                  "\"\n")
+        << value;
+    EXPECT_TRUE(WorkFiles().empty()) << "nothing may be written: " << value;
+  }
+}
+
+TEST_F(Cli, ValidGrainChangesNoResult) {
+  const Result plain = Heron("run " + kH151 + " --csv plain.csv");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const std::string command = "cd " + Quote(work()) + " && HERON_GRAIN=3 " + Quote(HERON_EXECUTABLE) + " run " +
+                              kH151 + " --csv grain.csv 2>" + Quote(base_ / "grain.err");
+  ASSERT_EQ(std::system(command.c_str()), 0) << ReadFile(base_ / "grain.err");
+  EXPECT_EQ(ReadFile(work() / "grain.csv"), ReadFile(work() / "plain.csv"));
+}
+
 }  // namespace heron_simd_cli
 
 namespace heron_compression_cli {

@@ -20,6 +20,12 @@ namespace heron {
 // "ground point 1234 at (...)") and where it was defined.
 using ObserverNamer = std::function<std::pair<std::string, std::string>(std::size_t)>;
 
+// HERON_GRAIN, the observers per Phase II task (default 8; for measuring),
+// when set, must be a positive whole number: throws std::invalid_argument
+// ("expected a positive whole number, found \"...\"") otherwise. The CLI
+// calls it at start-up; Phase II calls it before reading the variable.
+void ValidateGrainSize();
+
 // Phase II over one block of observers (positions in m, fixed axes): the
 // Footprint's per-observer arrays index the block. Each observer is computed
 // by one task into its own slots, so results do not depend on the thread
