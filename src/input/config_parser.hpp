@@ -81,6 +81,11 @@ class ConfigParser : private TomlKeyReader {
   void ReadGround(const toml::table& table, Case& rotor_case);
   void CheckObserversAboveGround(const Case& rotor_case);
   void ReadGeoreference(const toml::table& table, Case& rotor_case);
+  // In a leg's case (read for a [[flight.leg]] `case`): the keys that would
+  // be ignored there are refused, as the flight's case gives every leg its
+  // air and ground: [ground], and [atmosphere] relative_humidity and pressure
+  // (the absorption's). Nothing outside a leg's case.
+  void RefuseLegCaseAirAndGround(const toml::table& root);
   // [flight] (flight_reader.cpp), after the rotors and observers are read.
   void ReadFlight(const toml::table& table, Case& rotor_case);
   // Each straight leg of a path: its name and where it was given, for messages.

@@ -344,6 +344,7 @@ Case ConfigParser::Parse(const std::string& text) {
                        "georeference", "flight"});
   rotor_case.title = ReadString(root, "", "title", false).value_or("");
   ReadUnits(root);
+  RefuseLegCaseAirAndGround(root);
   if (const toml::table* atmosphere = ReadTable(root, "", "atmosphere", true)) ReadAtmosphere(*atmosphere, rotor_case);
   if (const toml::table* ground = ReadTable(root, "", "ground", false)) ReadGround(*ground, rotor_case);
   ReadRotors(root, rotor_case);

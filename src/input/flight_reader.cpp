@@ -237,6 +237,26 @@ bool ConfigParser::ReadPath(const toml::table& table, const Case& rotor_case, Fl
   return true;
 }
 
+void ConfigParser::RefuseLegCaseAirAndGround(const toml::table& root) {
+  if (leg_case_depth == 0) return;
+  if (const toml::node* ground = root.get("ground")) {
+    errors_.Add(Where(*ground), "ground",
+                "no [ground] in a leg's case (the flight's case gives the ground of every leg)", "a [ground] table");
+  }
+  const toml::node* node = root.get("atmosphere");
+  const toml::table* atmosphere = node ? node->as_table() : nullptr;
+  if (atmosphere == nullptr) return;
+  for (const char* key : {"relative_humidity", "pressure"}) {
+    if (const toml::node* value = atmosphere->get(key)) {
+      errors_.Add(Where(*value), std::string("atmosphere.") + key,
+                  "no " + std::string(key) +
+                      " in a leg's case (the flight's case gives the air of every leg; a leg case's [atmosphere] "
+                      "only repeats its speed of sound and density)",
+                  Describe(*value));
+    }
+  }
+}
+
 void ConfigParser::ReadFlight(const toml::table& table, Case& rotor_case) {
   if (leg_case_depth > 0) {
     errors_.Add(Where(table), "flight", "no [flight] in a leg's case (only its rotors fly the leg)", "a [flight] table");
