@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -40,6 +41,19 @@ struct LegCaseScope {
   LegCaseScope(const LegCaseScope&) = delete;
   LegCaseScope& operator=(const LegCaseScope&) = delete;
 };
+
+// A leg's velocity and the hub velocity its rotors' loads were computed for
+// agree within 2 % in speed (1 kt at 50 kt; a speed in kt, mph or km/h
+// rounded to 4 digits is far closer) and 1 deg in climb angle; outside
+// either, a warning.
+constexpr double kLoadsSpeedTolerance = 0.02;
+constexpr double kLoadsClimbToleranceDeg = 1.0;
+
+// The climb angle of `v`, deg (positive up; 0 for a zero vector).
+double ClimbAngleDeg(const Vec3& v) {
+  const double horizontal = std::hypot(v[0], v[1]);
+  return (horizontal == 0.0 && v[2] == 0.0) ? 0.0 : std::atan2(v[2], horizontal) * 180.0 / std::numbers::pi;
+}
 
 bool Same(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
 
@@ -272,7 +286,30 @@ void ConfigParser::ReadFlight(const toml::table& table, Case& rotor_case) {
   if (!read || rotor_case.rotors.empty()) return;
   CheckStatesFlown(flight, rotor_case);
   CheckLegs(flight, labels, rotor_case);
+  WarnOfLoadsForAnotherVelocity(flight, labels, rotor_case);
   rotor_case.flight = std::move(flight);
+}
+
+void ConfigParser::WarnOfLoadsForAnotherVelocity(const Flight& flight, const LegLabels& labels,
+                                                 const Case& rotor_case) {
+  const std::vector<FlightLeg> legs = flight.Legs();
+  for (std::size_t l = 0; l < legs.size(); ++l) {
+    const FlightStage* stage = flight.stages.empty() ? nullptr : &flight.stages[legs[l].stage];
+    const Case& state = stage && stage->state ? *stage->state : rotor_case;
+    const Vec3& hub = state.rotors[0].hub_velocity;
+    const double flown = Norm(legs[l].velocity), computed = Norm(hub);
+    const double flown_climb = ClimbAngleDeg(legs[l].velocity), computed_climb = ClimbAngleDeg(hub);
+    if (std::abs(flown - computed) <= kLoadsSpeedTolerance * computed &&
+        std::abs(flown_climb - computed_climb) <= kLoadsClimbToleranceDeg)
+      continue;
+    const std::string whose = stage && stage->state ? "its case's (\"" + stage->state->source_name + "\")"
+                                                    : "this case's";
+    warnings_.push_back(labels.wheres[l] + ": " + labels.names[l] + ": flown at " + FormatDouble(flown, "%.4g") +
+                        " m/s climbing " + FormatDouble(flown_climb, "%.3g") + " deg, but the hub_velocity of " +
+                        whose + " rotor 1 is " + FormatDouble(computed, "%.4g") + " m/s" +
+                        (computed > 0.0 ? " climbing " + FormatDouble(computed_climb, "%.3g") + " deg" : " (hover)") +
+                        ": the loads flown are those of that hub velocity");
+  }
 }
 
 void ConfigParser::CheckStatesFlown(const Flight& flight, const Case& rotor_case) {

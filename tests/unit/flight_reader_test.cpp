@@ -72,6 +72,58 @@ TEST(FlightLegs, ALegFliesItsCasesRotorsWithTheBladesTurningOn) {
   EXPECT_FALSE(second.flight.has_value());
 }
 
+// kLegs's text with the second leg changed (its `case` kept, made absolute).
+std::string LegsWithSecondLeg(const std::string& second_leg) {
+  std::string text = ReadInputFile(kLegs);
+  const std::string from = "waypoints = [[0.0005, 0.0, 60.96], [200.0, 200.0, 60.96]]";
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test bug: no second leg in " << kLegs;
+  if (at != std::string::npos) text.replace(at, from.size(), second_leg);
+  const std::string deck = "\"../../../configs/h151.deck\"";
+  text.replace(text.find(deck), deck.size(), "\"" + kSource + "/configs/h151.deck\"");
+  return text;
+}
+
+int CountWarnings(const Case& c, const std::string& substring) {
+  int n = 0;
+  for (const std::string& w : c.warnings) n += w.find(substring) != std::string::npos;
+  return n;
+}
+
+TEST(FlightLegs, NoWarningWhenEachLegFliesItsLoadsHubVelocity) {
+  const Case rc = ReadConfig(kLegs);
+  EXPECT_TRUE(rc.warnings.empty()) << rc.warnings.front();
+}
+
+TEST(FlightLegs, WarnsOfALegClimbingAtAnotherAngleThanItsLoads) {
+  // Leg 2 descends 200 m / 200 m (-45 deg) at the deck's 67.5 ft/s; the
+  // deck's hub velocity is level.
+  const Case rc = ParseConfig(LegsWithSecondLeg("waypoints = [[0.0005, 0.0, 60.96], [200.0, 0.0, 40.96]]"),
+                              kSource + "/tests/data/flyover/legs.toml");
+  ASSERT_EQ(rc.warnings.size(), 1u);
+  const std::string& w = rc.warnings[0];
+  EXPECT_NE(w.find("legs.toml:15:13: flight.leg[1].waypoints[0] -> [1]: flown at 20.57 m/s climbing -5.71 deg, but "
+                   "the hub_velocity of its case's (\""),
+            std::string::npos)
+      << w;
+  EXPECT_NE(w.find("h151.deck\") rotor 1 is 20.57 m/s climbing 0 deg: the loads flown are those of that hub velocity"),
+            std::string::npos)
+      << w;
+}
+
+TEST(FlightLegs, WarnsOfALegFlownFasterThanItsLoads) {
+  // 25 m/s against this file's rotor's 20.574 m/s (22 %); 20.9 m/s (1.6 %)
+  // is within the tolerance.
+  std::string text = ReadInputFile(kLegs);
+  text.replace(text.find("speed = 20.574"), 14, "speed = 25.0");
+  const Case fast = ParseConfig(text, kLegs);
+  EXPECT_EQ(CountWarnings(fast, "flight.leg[0].waypoints[0] -> [1]: flown at 25 m/s climbing 0 deg, but the "
+                                "hub_velocity of this case's rotor 1 is 20.57 m/s climbing 0 deg"),
+            1);
+  text.replace(text.find("speed = 25.0"), 12, "speed = 20.9");
+  EXPECT_TRUE(ParseConfig(text, kLegs).warnings.empty());
+}
+
 TEST(FlightLegs, RefusesLegsThatAreNotTables) {
   const std::string text = R"(units = "si"
 observers = [[0.0, 150.0, 0.0]]
