@@ -40,7 +40,7 @@ Rotor ConfigParser::ReadRotor(const toml::table& t, int index) {
             {"name", "rpm", "radius", "blades", "flap_hinge_offset", "lag_hinge_offset",
              "azimuth_reference", "azimuth_reference_rad", "hub_position", "hub_velocity",
              "shaft_pitch", "shaft_pitch_rad", "shaft_roll", "shaft_roll_rad", "pitch_rate",
-             "pitch_rate_rad", "roll_rate", "roll_rate_rad", "heron1", "flap", "lag", "station"});
+             "pitch_rate_rad", "roll_rate", "roll_rate_rad", "rotation", "heron1", "flap", "lag", "station"});
   Rotor rotor;
   const auto name = ReadString(t, path, "name", false);
   rotor.origin = file_ + ":" + std::to_string(t.source().begin.line) + ": " + path +
@@ -88,6 +88,18 @@ void ConfigParser::ReadRotorScalars(const toml::table& t, const std::string& pat
   rotor.phi0 = ReadAngle(t, path, "shaft_roll", "deg");        // converted to rad there
   rotor.theta_dot = ReadAngle(t, path, "pitch_rate", "deg/s");  // converted to rad/s there
   rotor.phi_dot = ReadAngle(t, path, "roll_rate", "deg/s");     // converted to rad/s there
+  // Seen from above the hub, looking down the shaft from the side the thrust
+  // points to; default the deck's clockwise.
+  if (const auto rotation = ReadString(t, path, "rotation", false)) {
+    if (*rotation == "counterclockwise") {
+      rotor.rotation = RotationSense::kCounterclockwise;
+    } else if (*rotation != "clockwise") {
+      errors_.Add(Where(*t.get("rotation")), path + ".rotation",
+                  "\"clockwise\" or \"counterclockwise\" (seen from above the hub, looking down the shaft "
+                  "from the side the thrust points to)",
+                  "\"" + *rotation + "\"");
+    }
+  }
 }
 
 std::vector<ConfigParser::RawStation> ConfigParser::ReadStations(const toml::table& t, const std::string& path,

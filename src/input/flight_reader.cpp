@@ -163,6 +163,12 @@ std::shared_ptr<const Case> ConfigParser::ReadLegCase(const toml::table& table, 
       differs(rotor, FormatNumber(mine.omega) + " rad/s", FormatNumber(theirs.omega) + " rad/s");
     if (!Same(theirs.radius, mine.radius))
       differs(rotor, "radius " + FormatNumber(mine.radius) + " m", FormatNumber(theirs.radius) + " m");
+    if (theirs.rotation != mine.rotation) {
+      const auto sense = [](RotationSense r) {
+        return std::string(r == RotationSense::kClockwise ? "clockwise" : "counterclockwise");
+      };
+      differs(rotor, "rotation = \"" + sense(mine.rotation) + "\"", "\"" + sense(theirs.rotation) + "\"");
+    }
     // The blades turn on from this case's azimuth at the first waypoint.
     theirs.psi0 = mine.psi0;
   }

@@ -54,6 +54,9 @@ void PrintGeometry(std::ostream& out, int index, const Rotor& rotor) {
   PrintScalar(out, "shaft roll phi0", rotor.phi0, "rad", kDegPerRad, "deg");
   PrintScalar(out, "pitch rate theta_dot", rotor.theta_dot, "rad/s", kDegPerRad, "deg/s");
   PrintScalar(out, "roll rate phi_dot", rotor.phi_dot, "rad/s", kDegPerRad, "deg/s");
+  // Shown only when not the deck's (clockwise) sense, which every report so far assumes.
+  if (rotor.rotation == RotationSense::kCounterclockwise)
+    Print(out, "  %-28s %11s (seen from above the hub)\n", "rotation", "counterclockwise");
   PrintVector(out, "hub position X, Y, Z (t = 0)", rotor.hub_position, "m", kFtPerM, "ft");
   PrintVector(out, "hub velocity", rotor.hub_velocity, "m/s", kFtPerM, "ft/s");
   Print(out, "  %-28s %11.5g Hz\n", "blade-passage frequency", rotor.BladePassageFrequencyHz());

@@ -63,6 +63,15 @@ ShaftState ShaftAxes(const Rotor& rotor, double r, const BladeElementJets& e, Ge
   s.F[0] = e.F_T * sAp + e.F_N * sbp * cAp;
   s.F[1] = -(e.F_T * cAp) + e.F_N * sbp * sAp;
   s.F[2] = -(e.F_N * cbp);
+  // Counterclockwise: the mirror image in the x'-z' plane. psi still runs
+  // from -x' in the sense of rotation, now e_r(a) = (-cos a, sin a, 0) and
+  // e_psi(a) = (sin a, cos a, 0), so the loads' harmonics in psi, F_T along
+  // the motion and the advancing side at psi = 90 deg (starboard) mean what
+  // they mean for a clockwise rotor.
+  if (rotor.rotation == RotationSense::kCounterclockwise) {
+    s.x[1] = -s.x[1];
+    s.F[1] = -s.F[1];
+  }
   return s;
 }
 

@@ -473,6 +473,19 @@ TEST(ConfigReader, WarnsOfAPressureUnusedWithoutHumidity) {
   EXPECT_EQ(CountWarnings(with, "pressure"), 0) << "with the humidity the pressure is used";
 }
 
+TEST(ConfigReader, RotationIsClockwiseUnlessCounterclockwiseIsGiven) {
+  EXPECT_EQ(ParseConfig(kSmall, "case.toml").rotors[0].rotation, RotationSense::kClockwise);
+  EXPECT_EQ(ParseConfig(Replace(kSmall, "blades = 4", "blades = 4\nrotation = \"clockwise\""), "case.toml")
+                .rotors[0].rotation,
+            RotationSense::kClockwise);
+  EXPECT_EQ(ParseConfig(Replace(kSmall, "blades = 4", "blades = 4\nrotation = \"counterclockwise\""), "case.toml")
+                .rotors[0].rotation,
+            RotationSense::kCounterclockwise);
+  EXPECT_REJECTED(Replace(kSmall, "blades = 4", "blades = 4\nrotation = \"anticlockwise\""),
+                  "case.toml:9:12: rotor[0].rotation: expected \"clockwise\" or \"counterclockwise\" (seen from "
+                  "above the hub, looking down the shaft from the side the thrust points to), found \"anticlockwise\"");
+}
+
 TEST(ConfigReader, RigidGroundIsReadInCaseUnits) {
   const Case c = ParseConfig(kSmall + "[ground]\ntype = \"rigid\"\nheight = -10.0\n", "case.toml");
   ASSERT_TRUE(c.ground.has_value()) << "type = \"rigid\" expected a ground plane";

@@ -71,6 +71,13 @@ struct Heron1Discretisation {
   std::string origin;  // where M was given, for errors ("file:line:cols" or key)
 };
 
+// The sense the blades turn in, seen from above the rotor's own hub: looking
+// down its shaft axis (+z') from the side its thrust points to (-z').
+// Clockwise is psi a right-hand rotation about +z' (EQUATIONS.md, "Axes"),
+// the advancing side port; counterclockwise is its mirror image in the
+// x'-z' plane, the advancing side starboard.
+enum class RotationSense { kClockwise, kCounterclockwise };
+
 struct Rotor {
   std::string origin;           // where the rotor was defined, for messages
   double omega = 0.0;           // rotor speed, rad/s (> 0)
@@ -90,6 +97,7 @@ struct Rotor {
   double phi0 = 0.0;            // shaft roll at t = 0, rad, starboard down
   double theta_dot = 0.0;       // rad/s
   double phi_dot = 0.0;         // rad/s
+  RotationSense rotation = RotationSense::kClockwise;  // the deck's and HERON 1's sense
 
   double BladePassageFrequencyHz() const;  // B Omega / 2 pi
   // Whether the stations carry volumes (section area and span), the data of
