@@ -221,7 +221,7 @@ foreach(level IN LISTS HERON_SIMD_LEVELS)
 endforeach()
 
 # The command line: CLI11 lives only here.
-add_executable(heron src/cli/main.cpp src/cli/run_command.cpp src/cli/flyover_command.cpp
+add_executable(heron src/cli/main.cpp src/cli/run_command.cpp src/cli/flyover_command.cpp src/cli/output_checks.cpp
                src/cli/sweep_command.cpp)
 target_link_libraries(heron PRIVATE heron::core heron_warnings CLI11::CLI11)
 target_include_directories(heron PRIVATE ${PROJECT_SOURCE_DIR}/src)

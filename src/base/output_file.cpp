@@ -20,6 +20,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -264,6 +265,28 @@ ScratchDirectory::~ScratchDirectory() {
     ::rmdir(path_.c_str());
   }
   Unregister(slot_);
+}
+
+bool SameFile(const std::string& a, const std::string& b) {
+  struct stat sa {}, sb {};
+  const bool a_exists = ::stat(a.c_str(), &sa) == 0;
+  const bool b_exists = ::stat(b.c_str(), &sb) == 0;
+  if (a_exists && b_exists) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  if (a_exists != b_exists) return false;
+  namespace fs = std::filesystem;
+  std::error_code ea, eb;
+  const fs::path aa = fs::absolute(a, ea).lexically_normal(), ab = fs::absolute(b, eb).lexically_normal();
+  if (ea || eb) return false;
+  const fs::path ca = fs::weakly_canonical(aa, ea), cb = fs::weakly_canonical(ab, eb);
+  return ea || eb ? aa == ab : ca == cb;
+}
+
+void CheckWritable(const std::string& target) {
+  struct stat st {};
+  if (::stat(target.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    throw std::runtime_error("cannot write " + target + ": " + ErrnoText(EISDIR));
+  }
+  const AtomicOutputFile probe(target);  // created, and removed again here
 }
 
 void InstallSignalCleanup() {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "cli/output_checks.hpp"
 #include "heron/base/error.hpp"
 #include "heron/flyover/flyover.hpp"
 #include "heron/flyover/history.hpp"
@@ -37,6 +38,7 @@ int RunFlyoverCommand(RunArguments& args, const Case& rotor_case, const std::str
     flyover.history.observers = args.observers;
     std::sort(flyover.history.observers.begin(), flyover.history.observers.end());
   }
+  CheckOutputsWritable(RunOutputs(args, default_output));
   std::vector<std::unique_ptr<ExposureSink>> owned;
   if (!args.hdf5_path.empty())
     owned.push_back(std::make_unique<FlyoverHdf5Sink>(args.hdf5_path, rotor_case, args.options, history,
@@ -58,7 +60,7 @@ int RunFlyoverCommand(RunArguments& args, const Case& rotor_case, const std::str
   PrintEpilogue(default_output ? args.hdf5_path : "", args.options.as_printed, summary.BriefReport(),
                 summary.evaluation.convergence.criterion);
   if (wav) std::cerr << "heron: " << wav->Description() << "\n";
-  return 0;
+  return ConvergenceStatus(args.options.mode, summary.evaluation.convergence);
 }
 
 }  // namespace heron::cli

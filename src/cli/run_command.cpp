@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/flyover_command.hpp"
+#include "cli/output_checks.hpp"
 #include "heron/input/config_reader.hpp"
 #include "heron/base/error.hpp"
 #include "heron/run/run.hpp"
@@ -109,6 +110,31 @@ void AddRunOptions(CLI::App& run, RunArguments& args) {
 #endif
 }
 
+std::vector<NamedPath> RunOutputs(const RunArguments& args, bool default_output) {
+  std::vector<NamedPath> outputs;
+  if (!args.hdf5_path.empty()) outputs.push_back({default_output ? "the default output" : "-o", args.hdf5_path});
+  if (!args.csv_path.empty()) outputs.push_back({"--csv", args.csv_path});
+  if (!args.history_path.empty()) outputs.push_back({"--history", args.history_path});
+  if (!args.wav_path.empty()) outputs.push_back({"--wav", args.wav_path});
+  return outputs;
+}
+
+std::vector<NamedPath> RunInputs(const std::string& case_path, const Case* rotor_case) {
+  std::vector<NamedPath> inputs{{"the case file", case_path}};
+  if (rotor_case != nullptr && rotor_case->flight) {
+    for (const FlightStage& stage : rotor_case->flight->stages) {
+      if (!stage.state) continue;
+      // origin: "case.toml:23:1: flight.leg[1]"
+      const std::size_t split = stage.origin.rfind(": ");
+      const std::string leg = split == std::string::npos ? stage.origin
+                                                         : stage.origin.substr(split + 2) + " (" +
+                                                               stage.origin.substr(0, split) + ")";
+      inputs.push_back({"the case file of " + leg + ":", stage.state->source_name});
+    }
+  }
+  return inputs;
+}
+
 int ConvergenceStatus(Mode mode, const ConvergenceSummary& convergence) {
   if (Converged(mode, convergence)) return 0;
   std::cerr << "heron: error: the convergence criterion failed at the observers named above; the outputs "
@@ -148,6 +174,16 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
     return 2;
   }
   if (mpi::WorldSize() > 1) {
+    // The legs' case files are checked by the serial path only: here the
+    // ranks read the case inside the distributed run.
+    const Failure refused = CaptureFailure([&] {
+      CheckOutputPaths(RunInputs(args.case_path, nullptr), RunOutputs(args, default_output));
+      CheckOutputsWritable(RunOutputs(args, default_output));
+    });
+    if (refused.code != 0) {
+      if (mpi::WorldRank() == 0) std::cerr << "heron: error: " << refused.message << "\n";
+      return refused.code;
+    }
     mpi::RunRequest request{args.case_path, args.hdf5_path, args.csv_path, args.report, args.options, history,
                             args.schedule == "static" ? mpi::Schedule::kStatic : mpi::Schedule::kDynamic,
                             args.compression};
@@ -160,13 +196,18 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
       PrintEpilogue(default_output ? args.hdf5_path : "", args.options.as_printed, result.summary_line,
                     result.summary.convergence.criterion);
     }
-    return result.flyover ? 0 : ConvergenceStatus(args.options.mode, result.summary.convergence);
+    // Snapshot and flyover runs alike: exit 3 when the criterion failed.
+    if (Converged(args.options.mode, result.summary.convergence)) return 0;
+    return result.root ? ConvergenceStatus(args.options.mode, result.summary.convergence) : kNotConvergedStatus;
   }
 #endif
   args.options.Validate();  // before any output file is created
 
   const Case rotor_case = ReadCase(args.case_path);
   for (const std::string& w : rotor_case.warnings) std::cerr << "heron: warning: " << w << "\n";
+  // Before anything is computed or created: no output replaces an input or
+  // another output (exit 2), and every output can be written (exit 1).
+  CheckOutputPaths(RunInputs(args.case_path, &rotor_case), RunOutputs(args, default_output));
   if (rotor_case.flight) return RunFlyoverCommand(args, rotor_case, history, default_output, start);
   if (listening || !args.observers.empty()) {
     throw InputError(args.case_path + ": " +
@@ -174,6 +215,7 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
                      ": expected a flyover case (with [flight]: fixed observers hearing a flight path), found a "
                      "case without [flight]");
   }
+  CheckOutputsWritable(RunOutputs(args, default_output));
   std::vector<std::unique_ptr<Sink>> owned;
   if (!args.hdf5_path.empty()) {
     owned.push_back(std::make_unique<Hdf5Sink>(args.hdf5_path, rotor_case, args.options, history,

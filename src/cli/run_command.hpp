@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/output_checks.hpp"
+#include "heron/case/case.hpp"
 #include "heron/run/options.hpp"
 #include "heron/output/sinks.hpp"
 
@@ -36,6 +38,15 @@ void AddRunOptions(CLI::App& run, RunArguments& args);
 // rank) and prints the summary; returns the exit status. Throws InputError
 // or std::exception for main() to report when running serially.
 int RunRunCommand(RunArguments& args, const std::string& history);
+
+// The output paths of a run (-o, or the default output, --csv, --history,
+// --wav) and its input files (the case; a flyover's leg case files).
+std::vector<NamedPath> RunOutputs(const RunArguments& args, bool default_output);
+std::vector<NamedPath> RunInputs(const std::string& case_path, const Case* rotor_case);
+
+// 0 when the run met its convergence criterion; else prints why not and
+// returns kNotConvergedStatus (3).
+int ConvergenceStatus(Mode mode, const ConvergenceSummary& convergence);
 
 // The lines every run ends with on stderr: the default output's name (when
 // neither -o, --csv nor --report was given), the AS PRINTED warning, the

@@ -1,5 +1,8 @@
 #include "cli/sweep_command.hpp"
 
+#include <filesystem>
+
+#include "cli/output_checks.hpp"
 #include "cli/run_command.hpp"
 
 namespace heron::cli {
@@ -18,6 +21,13 @@ void AddSweepOptions(CLI::App& sweep, SweepArguments& args) {
 int RunSweepCommand(SweepArguments& args, const std::string& history) {
   FromString(args.mode, args.request.options.mode);  // IsMember has vetted the text
   args.request.history = history;
+  // The list file against -o (or its default, as RunSweep names it); the
+  // cases the list names are read inside RunSweep.
+  const std::string output = args.request.hdf5_path.empty()
+                                 ? std::filesystem::path(args.request.list_path).stem().string() + ".h5"
+                                 : args.request.hdf5_path;
+  CheckOutputPaths({{"the sweep list", args.request.list_path}},
+                   {{args.request.hdf5_path.empty() ? "the default output" : "-o", output}});
   return RunSweep(args.request);
 }
 

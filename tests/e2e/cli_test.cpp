@@ -384,6 +384,45 @@ TEST_F(Cli, RunThatDoesNotConvergeExitsThreeNamingTheObservers) {
   EXPECT_EQ(WorkFiles(), std::vector<std::string>{"out.csv"}) << "the outputs are still written";
 }
 
+TEST_F(Cli, AnOutputThatIsAnInputOrAnotherOutputIsRefusedAndNothingIsWritten) {
+  fs::copy_file(kSource / "configs" / "h151.deck", work() / "case.deck");
+  fs::create_directories(work() / "sub");
+  fs::create_symlink("../case.deck", work() / "sub" / "link.deck");
+  const std::string original = ReadFile(work() / "case.deck");
+  const struct {
+    std::string arguments, message;
+  } cases[] = {
+      {"run case.deck --csv case.deck", "--csv case.deck: expected an output path other than the inputs, found "
+                                        "the case file case.deck (the same file)"},
+      {"run case.deck -o case.deck", "-o case.deck: expected an output path other than the inputs"},
+      {"run case.deck -o ./sub/../case.deck", "-o ./sub/../case.deck: expected an output path other than the inputs"},
+      {"run case.deck --csv sub/link.deck", "--csv sub/link.deck: expected an output path other than the inputs"},
+      {"run sub/link.deck --csv case.deck", "found the case file sub/link.deck (the same file)"},
+      {"run case.deck -o x --csv x", "--csv x: expected a path of its own for each output, found the path of -o x"},
+      {"run case.deck -o x --csv ./sub/../x", "--csv ./sub/../x: expected a path of its own for each output"},
+  };
+  for (const auto& c : cases) {
+    const Result r = Heron(c.arguments);
+    EXPECT_EQ(r.exit_code, 2) << c.arguments << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.arguments << ": " << r.err;
+    EXPECT_EQ(WorkFiles(), (std::vector<std::string>{"case.deck", "sub"})) << c.arguments;
+    EXPECT_EQ(ReadFile(work() / "case.deck"), original) << c.arguments;
+  }
+}
+
+TEST_F(Cli, SweepRefusesAnOutputThatIsItsList) {
+  std::ofstream(work() / "list.txt") << (kSource / "configs" / "h151.deck").string() << "\n";
+  const std::string original = ReadFile(work() / "list.txt");
+  const Result r = Heron("sweep list.txt -o ./list.txt");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("-o ./list.txt: expected an output path other than the inputs, found the sweep list "
+                       "list.txt"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(WorkFiles(), std::vector<std::string>{"list.txt"});
+  EXPECT_EQ(ReadFile(work() / "list.txt"), original);
+}
+
 TEST_F(Cli, EveryUsageErrorExitsTwo) {
   const std::vector<std::string> usage = {
       "", "run", "run " + kH151 + " --threads -1", "run " + kH151 + " --harmonics 0",

@@ -185,4 +185,46 @@ TEST_F(FlyoverCli, HistoryAndWavRefuseBadObserversAndNonFlyoverCasesWritingNothi
   }
 }
 
+TEST_F(FlyoverCli, FlyoverThatDoesNotConvergeExitsThreeAsASnapshotRunDoes) {
+  // 16 samples per revolution cannot resolve harmonics up to K B = 40.
+  EXPECT_EQ(Heron("run '" + kSmall.string() + "' --samples 16 --csv out.csv"), 3) << err_;
+  EXPECT_NE(err_.find("NOT CONVERGED"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("the convergence criterion failed"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("exit status 3"), std::string::npos) << err_;
+  EXPECT_EQ(Lines("out.csv").size(), 1u + 3u + 17u * 13u) << "the outputs are still written";
+  EXPECT_EQ(Heron("run '" + kSmall.string() + "' --csv out.csv"), 0) << "the automatic samples converge: " << err_;
+}
+
+TEST_F(FlyoverCli, OutputsThatAreInputsOrEachOtherAreRefusedBeforeAnything) {
+  // A copy of the two-leg approach and the deck its second leg flies.
+  const fs::path configs = fs::path(HERON_SOURCE_DIR) / "configs";
+  fs::copy_file(configs / "h34-approach-legs.toml", dir_ / "work" / "legs.toml");
+  fs::copy_file(configs / "h151.deck", dir_ / "work" / "h151.deck");
+  const std::string legs = "run legs.toml";
+  const struct {
+    std::string arguments, message;
+  } cases[] = {
+      {legs + " --csv h151.deck", "--csv h151.deck: expected an output path other than the inputs, found the case "
+                                  "file of flight.leg[1] (legs.toml:"},
+      {legs + " -o ./h151.deck", "-o ./h151.deck: expected an output path other than the inputs"},
+      {legs + " --history legs.toml --observer 1", "--history legs.toml: expected an output path other than the "
+                                                   "inputs, found the case file legs.toml"},
+      {legs + " --history h --wav h --observer 1", "--wav h: expected a path of its own for each output, found the "
+                                                   "path of --history h"},
+  };
+  for (const auto& c : cases) {
+    EXPECT_EQ(Heron(c.arguments), 2) << c.arguments << "\n" << err_;
+    EXPECT_NE(err_.find(c.message), std::string::npos) << c.arguments << "\n" << err_;
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_ / "work")) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"h151.deck", "legs.toml"})) << c.arguments;
+  }
+  std::ifstream deck(dir_ / "work" / "h151.deck"), original(configs / "h151.deck");
+  std::stringstream a, b;
+  a << deck.rdbuf();
+  b << original.rdbuf();
+  EXPECT_EQ(a.str(), b.str()) << "the leg's case is untouched";
+}
+
 }  // namespace

@@ -223,6 +223,36 @@ TEST_F(Robustness, TargetInAMissingDirectoryIsAClearErrorAndLeavesNothing) {
   }
 }
 
+TEST_F(Robustness, UnwritableTargetsAreFoundBeforeTheEvaluation) {
+  // With HERON_TEST_HOLD=evaluation a run that got as far as its first block
+  // says so and waits: an unwritable target must end the run before that.
+  fs::create_directories(work() / "adir");
+  const std::string flyover = (kSource / "tests" / "data" / "flyover" / "h34-flyover-small.toml").string();
+  const struct {
+    std::vector<std::string> args;
+    std::string message;
+  } cases[] = {
+      {{"run", kH151, "-o", "adir"}, "cannot write adir: Is a directory"},
+      {{"run", kH151, "--csv", "adir/"}, "cannot write adir/: Is a directory"},
+      {{"run", kH151, "-o", "out.h5", "--csv", "no-such-dir/out.csv"},
+       "cannot write no-such-dir/out.csv: cannot create no-such-dir/out.csv.tmp."},
+      {{"run", flyover, "--csv", "adir"}, "cannot write adir: Is a directory"},
+      {{"run", flyover, "--history", "adir", "--observer", "1"}, "cannot write adir: Is a directory"},
+      {{"run", flyover, "--wav", "no-such-dir/s.wav", "--observer", "1"},
+       "cannot write no-such-dir/s.wav: cannot create"},
+  };
+  for (const auto& c : cases) {
+    const pid_t pid = Start(c.args, "evaluation");
+    const bool held = WaitUntilHolding(pid);
+    if (held) ::kill(pid, SIGTERM);
+    const Result r = Wait(pid);
+    EXPECT_FALSE(held) << c.message << ": found only after the evaluation started";
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_EQ(Files(work()), std::vector<std::string>{}) << c.message;
+  }
+}
+
 TEST_F(Robustness, ReadOnlyFileSystemIsAClearErrorAndKeepsTheOldFile) {
   // A read-only mount refuses even root (EROFS). The old target is put in
   // while the mount is writable, then the mount is made read-only.

@@ -83,6 +83,18 @@ class ScratchDirectory {
   int slot_ = -1;
 };
 
+// Whether two paths name one file: the same device and inode when both
+// exist, else the same canonical path (so "./a" and "a" are one file, and a
+// link is the file it points to).
+bool SameFile(const std::string& a, const std::string& b);
+
+// Checks, before any work, that `target` can be written at the end: throws
+// std::runtime_error "cannot write <target>: <reason>" when it is a
+// directory, or when its directory is missing, not a directory or not
+// writable (found by creating and removing the temporary file an
+// AtomicOutputFile would create, so the reason is the one a run would meet).
+void CheckWritable(const std::string& target);
+
 // Installs the SIGINT/SIGTERM/SIGHUP handler that removes every live
 // temporary file of AtomicOutputFile and exits with status 128 + signal.
 // Call once in main(), before any output file is opened. Idempotent.
