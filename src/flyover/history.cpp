@@ -192,13 +192,19 @@ void FlyoverHistoryCsvSink::Write(const ObserverHistory& history) {
   }
 }
 
-void FlyoverHistoryCsvSink::Finish() {
+bool FlyoverHistoryCsvSink::Close() {
   State& s = *state_;
+  if (s.f == nullptr) return true;
   if (std::fflush(s.f) != 0 || std::ferror(s.f) != 0) Fail(s.path, std::strerror(errno));
   const int closed = std::fclose(s.f);
   s.f = nullptr;
   if (closed != 0) Fail(s.path, std::strerror(errno));
-  s.out.Commit();
+  return true;
+}
+
+void FlyoverHistoryCsvSink::Finish() {
+  Close();
+  state_->out.Commit();
 }
 
 }  // namespace heron

@@ -82,6 +82,11 @@ void FlyoverCsvSink::WriteBlock(const ExposureBlock& block) {
   }
 }
 
+bool FlyoverCsvSink::Close(const ConvergenceSummary& /*convergence*/) {
+  state_->csv.Close();
+  return true;
+}
+
 void FlyoverCsvSink::Finish(const ConvergenceSummary& /*convergence*/) { state_->csv.Commit(); }
 
 struct FlyoverHdf5Sink::State final : CoordinateWriter {
@@ -225,8 +230,9 @@ void FlyoverHdf5Sink::WriteBlock(const ExposureBlock& block) {
   }
 }
 
-void FlyoverHdf5Sink::Finish(const ConvergenceSummary& convergence) {
+bool FlyoverHdf5Sink::Close(const ConvergenceSummary& convergence) {
   State& s = *state_;
+  if (!s.file.valid()) return true;
   std::string names;
   for (const std::string& n : s.set_names) names += (names.empty() ? "" : ",") + n;
   s.check.WriteStringAttribute(s.file, "observer_sets", names);
@@ -234,7 +240,12 @@ void FlyoverHdf5Sink::Finish(const ConvergenceSummary& convergence) {
   s.CloseSet();
   s.Ok(H5Fflush(s.file, H5F_SCOPE_GLOBAL), "flush");
   s.file.Reset();
-  s.output.Commit();
+  return true;
+}
+
+void FlyoverHdf5Sink::Finish(const ConvergenceSummary& convergence) {
+  Close(convergence);
+  state_->output.Commit();
 }
 
 }  // namespace heron

@@ -125,8 +125,13 @@ void FlyoverWavSink::Write(const ObserverHistory& history) {
   description_ = line;
 }
 
-void FlyoverWavSink::Finish() {
+bool FlyoverWavSink::Close() {
   if (!state_->written) Fail(state_->path, "no observer's history was written");
+  return true;
+}
+
+void FlyoverWavSink::Finish() {
+  Close();
   state_->out.Commit();
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "heron/source/phase_one.hpp"
 #include "heron/output/sinks.hpp"
@@ -153,18 +154,72 @@ ReportSink::ReportSink(const Case& rotor_case, std::ostream& out) : rotor_case_(
 
 bool ReportSink::Wants(const ObserverSet& /*set*/, bool plain) const { return plain; }
 
+namespace {
+
+// `more` appended to `to` (the arrays of a later block of observers).
+template <class V>
+void Append(V& to, const V& more) {
+  to.insert(to.end(), more.begin(), more.end());
+}
+
+}  // namespace
+
 void ReportSink::WriteBlock(const BlockView& block) {
-  points_ = block.spectra;
-  levels_ = block.levels;
+  if (block.first != gathered_) {
+    throw std::logic_error("ReportSink: blocks out of order (observer " + std::to_string(block.first + 1) +
+                           " after " + std::to_string(gathered_) + ")");
+  }
+  gathered_ += block.positions.size();
+  if (block.first == 0) {
+    points_ = block.spectra;
+    levels_ = block.levels;
+    return;
+  }
+  // Every array is observer-major, so a later block's observers follow.
+  const Footprint& f = block.spectra;
+  if (f.rotors.size() != points_.rotors.size() || f.groups.size() != points_.groups.size() ||
+      block.levels.sources.size() != levels_.sources.size()) {
+    throw std::logic_error("ReportSink: a block with other sources than the first");
+  }
+  const auto append_spectra = [](std::vector<RotorSpectra>& to, const std::vector<RotorSpectra>& more) {
+    for (std::size_t i = 0; i < to.size(); ++i) {
+      Append(to[i].frequency_hz, more[i].frequency_hz);
+      Append(to[i].p_cos_pa, more[i].p_cos_pa);
+      Append(to[i].p_sin_pa, more[i].p_sin_pa);
+      Append(to[i].retarded_hub, more[i].retarded_hub);
+      Append(to[i].hub_mach, more[i].hub_mach);
+      Append(to[i].floor_pa, more[i].floor_pa);
+    }
+  };
+  append_spectra(points_.rotors, f.rotors);
+  append_spectra(points_.groups, f.groups);
+  for (std::size_t i = 0; i < levels_.sources.size(); ++i) {
+    Append(levels_.sources[i].spl_db, block.levels.sources[i].spl_db);
+    Append(levels_.sources[i].oaspl_db, block.levels.sources[i].oaspl_db);
+    Append(levels_.sources[i].dba_db, block.levels.sources[i].dba_db);
+  }
+  Append(levels_.total_oaspl_db, block.levels.total_oaspl_db);
+  Append(levels_.total_dba_db, block.levels.total_dba_db);
+}
+
+bool ReportSink::Close(const ConvergenceSummary& convergence) {
+  if (rotor_case_.observers.empty()) {
+    text_ = "heron: the report lists the plain observer list; this case has only observer sets\n";
+  } else {
+    points_.convergence = convergence;
+    std::ostringstream out;
+    PrintReport(rotor_case_, points_, levels_, out);
+    text_ = std::move(out).str();
+  }
+  closed_ = true;
+  return true;
 }
 
 void ReportSink::Finish(const ConvergenceSummary& convergence) {
-  if (rotor_case_.observers.empty()) {
-    out_ << "heron: the report lists the plain observer list; this case has only observer sets\n";
-    return;
-  }
-  points_.convergence = convergence;
-  PrintReport(rotor_case_, points_, levels_, out_);
+  if (!closed_) Close(convergence);
+  out_ << text_;
+  out_.flush();
+  if (!out_) throw std::runtime_error("cannot write the report: the output stream failed");
 }
 
 }  // namespace heron

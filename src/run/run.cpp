@@ -115,7 +115,13 @@ void RunCase(const Case& rc, const RunOptions& options, std::span<Sink* const> s
     run_first += n;
   }
   scheduler.Finish(s.convergence, options.mode);
-  for (Sink* sink : sinks) sink->Finish(s.convergence);
+  // All or nothing: every sink closes (and may fail) before any commits;
+  // then the sinks that commit where they close (the default Close), then
+  // the commits of the others.
+  std::vector<Sink*> closed, whole;
+  for (Sink* sink : sinks) (sink->Close(s.convergence) ? closed : whole).push_back(sink);
+  for (Sink* sink : whole) sink->Finish(s.convergence);
+  for (Sink* sink : closed) sink->Finish(s.convergence);
   s.total_s = SecondsSince(start);
   if (summary != nullptr) *summary = s;
 }

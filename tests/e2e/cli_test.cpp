@@ -423,6 +423,29 @@ TEST_F(Cli, SweepRefusesAnOutputThatIsItsList) {
   EXPECT_EQ(ReadFile(work() / "list.txt"), original);
 }
 
+TEST_F(Cli, ReportHoldsEveryObserverOfAListLongerThanOneBlock) {
+  // 20,000 listed observers arrive at the sinks in more than one block.
+  std::string observers = "observers = [";
+  for (int j = 0; j < 20000; ++j) {
+    observers += (j > 0 ? ", [" : "[") + std::to_string(-600 + 6 * (j % 200)) + ".0, " +
+                 std::to_string(-600 + 6 * (j / 200)) + ".0, 0.0]";
+  }
+  observers += "]";
+  std::string text = ReadFile(kSource / "configs" / "h34-level-flight.toml");
+  const std::size_t at = text.find("\nobservers = [[") + 1;
+  ASSERT_NE(at, 0u);
+  text.replace(at, text.find('\n', at) - at, observers);
+  std::ofstream(base_ / "many.toml") << text;
+  const Result r = Heron("run " + Quote(base_ / "many.toml") + " -o out.h5 --csv out.csv --report -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t listed = 0;
+  for (std::size_t p = r.out.find("\n  OBSERVER "); p != std::string::npos; p = r.out.find("\n  OBSERVER ", p + 1))
+    ++listed;
+  EXPECT_EQ(listed, 20000u) << "one table per observer of the one rotor";
+  EXPECT_NE(r.out.find("OBSERVER 20000   X, Y, Z = "), std::string::npos);
+  EXPECT_EQ(WorkFiles(), (std::vector<std::string>{"out.csv", "out.h5"}));
+}
+
 TEST_F(Cli, EveryUsageErrorExitsTwo) {
   const std::vector<std::string> usage = {
       "", "run", "run " + kH151 + " --threads -1", "run " + kH151 + " --harmonics 0",

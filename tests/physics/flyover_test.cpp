@@ -7,12 +7,18 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "heron/flyover/history.hpp"
 #include "heron/input/config_reader.hpp"
 
 namespace heron {
@@ -262,6 +268,37 @@ TEST(FlyoverLegs, ALegsEnergyScalesWithTheSquareOfItsLoads) {
       }
     }
   }
+}
+
+// A sink whose Finish fails, as a full disk at the end would.
+class FailsAtTheEnd final : public ExposureSink {
+ public:
+  void WriteBlock(const ExposureBlock&) override {}
+  void Finish(const ConvergenceSummary&) override { throw std::runtime_error("cannot write the last output"); }
+};
+
+TEST(FlyoverOutputs, ASinkThatFailsAtTheEndCommitsNoOtherOutput) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("heron_flyover_all_or_nothing_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const Case rc = ReadCase(kSmall);
+  RunOptions options;
+  options.threads = 2;
+  {
+    FlyoverHdf5Sink hdf5((dir / "out.h5").string(), rc, options, "test", 1);
+    FlyoverCsvSink csv((dir / "out.csv").string());
+    FlyoverHistoryCsvSink history((dir / "history.csv").string());
+    FailsAtTheEnd last;
+    ExposureSink* sinks[] = {&hdf5, &csv, &last};
+    FlyoverOptions fo;
+    fo.history.observers = {1};
+    fo.history.sinks = {&history};
+    FlyoverSummary summary;
+    EXPECT_THROW(RunFlyover(rc, options, sinks, &summary, {}, fo), std::runtime_error);
+  }
+  EXPECT_TRUE(fs::is_empty(dir)) << "no output committed, no temporary file left";
+  fs::remove_all(dir);
 }
 
 }  // namespace

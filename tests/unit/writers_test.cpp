@@ -21,6 +21,7 @@
 #endif
 
 #include "heron/base/memory.hpp"
+#include "heron/input/config_reader.hpp"
 #include "heron/run/run.hpp"
 #include "heron/case/case.hpp"
 
@@ -329,6 +330,45 @@ TEST_F(WritersTest, FailedHdf5KeepsTheOldTargetAndNoTemporary) {
   EXPECT_THROW(WriteHdf5(s.rotor_case, s.footprint, out.string()), std::runtime_error);
   EXPECT_EQ(ReadLines(out), std::vector<std::string>{"old"});
   EXPECT_EQ(Files(), std::vector<std::string>{"out.h5"});
+}
+
+TEST_F(WritersTest, ASinkThatFailsAtTheEndCommitsNoOtherSinksOutput) {
+  // The report is given a case with one observer more than the run's, so
+  // it fails when the run ends, after the HDF5 and CSV sinks have written
+  // everything: neither may have replaced its target.
+  const Case rotor_case = ReadCase(std::string(HERON_SOURCE_DIR) + "/configs/h151.deck");
+  Case longer = rotor_case;
+  longer.observers.push_back(longer.observers.back());
+  RunOptions options;
+  options.threads = 1;
+  const fs::path h5 = dir_ / "out.h5", csv = dir_ / "out.csv";
+  std::ofstream(h5) << "old h5\n";
+  std::ofstream(csv) << "old csv\n";
+  std::ostringstream printed;
+  {
+    Hdf5Sink hdf5(h5.string(), rotor_case, options, "test");
+    CsvSink table(csv.string());
+    ReportSink report(longer, printed);
+    Sink* sinks[] = {&hdf5, &table, &report};
+    Summary summary;
+    EXPECT_THROW(RunCase(rotor_case, options, sinks, &summary), std::runtime_error);
+  }
+  EXPECT_EQ(ReadLines(h5), std::vector<std::string>{"old h5"});
+  EXPECT_EQ(ReadLines(csv), std::vector<std::string>{"old csv"});
+  EXPECT_EQ(printed.str(), "") << "no half report either";
+  EXPECT_EQ(Files(), (std::vector<std::string>{"out.csv", "out.h5"})) << "no temporary file";
+
+  // The same sinks on the run's own case commit all three.
+  {
+    Hdf5Sink hdf5(h5.string(), rotor_case, options, "test");
+    CsvSink table(csv.string());
+    ReportSink report(rotor_case, printed);
+    Sink* sinks[] = {&hdf5, &table, &report};
+    Summary summary;
+    RunCase(rotor_case, options, sinks, &summary);
+  }
+  EXPECT_EQ(ReadLines(csv).at(0).rfind("rotor,observer,", 0), 0u);
+  EXPECT_NE(printed.str().find("OBSERVER 2"), std::string::npos);
 }
 
 TEST_F(WritersTest, ReportShowsVersionCaseAndTables) {

@@ -48,6 +48,10 @@ class ExposureSink {
   virtual ~ExposureSink() = default;
   virtual void BeginSet(const ObserverSet& /*set*/, bool /*plain*/) {}
   virtual void WriteBlock(const ExposureBlock& block) = 0;
+  // As Sink::Close (heron/output/sinks.hpp): all of Finish but the commit,
+  // true when done (Finish then only commits); RunFlyover closes every
+  // sink, history sinks included, before any commits.
+  virtual bool Close(const ConvergenceSummary& /*convergence*/) { return false; }
   virtual void Finish(const ConvergenceSummary& convergence) = 0;
 };
 
@@ -112,6 +116,7 @@ class FlyoverCsvSink final : public ExposureSink {
   FlyoverCsvSink(const FlyoverCsvSink&) = delete;
   FlyoverCsvSink& operator=(const FlyoverCsvSink&) = delete;
   void WriteBlock(const ExposureBlock& block) override;
+  bool Close(const ConvergenceSummary& convergence) override;
   void Finish(const ConvergenceSummary& convergence) override;
 
  private:
@@ -131,6 +136,7 @@ class FlyoverHdf5Sink final : public ExposureSink {
   FlyoverHdf5Sink& operator=(const FlyoverHdf5Sink&) = delete;
   void BeginSet(const ObserverSet& set, bool plain) override;
   void WriteBlock(const ExposureBlock& block) override;
+  bool Close(const ConvergenceSummary& convergence) override;
   void Finish(const ConvergenceSummary& convergence) override;
 
  private:

@@ -48,7 +48,10 @@ class HistorySink {
  public:
   virtual ~HistorySink() = default;
   virtual void Write(const ObserverHistory& history) = 0;
-  // After every Write, when the run has succeeded: commits the file.
+  // After every Write: all of Finish but the commit (closing the file), true
+  // when done; the default does nothing and returns false.
+  virtual bool Close() { return false; }
+  // After every Write (and Close), when the run has succeeded: commits the file.
   virtual void Finish() = 0;
 };
 
@@ -105,6 +108,7 @@ class FlyoverHistoryCsvSink final : public HistorySink {
   FlyoverHistoryCsvSink(const FlyoverHistoryCsvSink&) = delete;
   FlyoverHistoryCsvSink& operator=(const FlyoverHistoryCsvSink&) = delete;
   void Write(const ObserverHistory& history) override;
+  bool Close() override;
   void Finish() override;
 
   // The header line (no newline) for these sources and harmonics.

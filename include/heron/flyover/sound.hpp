@@ -53,6 +53,7 @@ class FlyoverWavSink final : public HistorySink {
   FlyoverWavSink(const FlyoverWavSink&) = delete;
   FlyoverWavSink& operator=(const FlyoverWavSink&) = delete;
   void Write(const ObserverHistory& history) override;
+  bool Close() override;
   void Finish() override;
   // One line for the run's summary (after Finish).
   const std::string& Description() const { return description_; }

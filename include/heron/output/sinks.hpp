@@ -1,9 +1,15 @@
 // Sinks: where a run's results go, block by block. RunCase (heron/run.hpp)
 // hands every sink each set (BeginSet), each block of its observers with
-// their levels (WriteBlock), and the run's convergence at the end (Finish).
-// Files are written to a temporary beside the target and renamed on Finish,
-// so no partial file is ever left; destroying a sink before Finish removes
-// its temporary file.
+// their levels (WriteBlock), and the run's convergence at the end (Close,
+// then Finish). Files are written to a temporary beside the target and
+// renamed on Finish, so no partial file is ever left; destroying a sink
+// before Finish removes its temporary file.
+//
+// A run commits all of its outputs or none: RunCase closes every sink
+// first (Close: all that can fail short of making the output visible),
+// then finishes the sinks that cannot close apart (the default Close),
+// and only then the closed ones, whose Finish is the commit alone (the
+// rename; the report's print).
 #pragma once
 
 #include <cstddef>
@@ -42,6 +48,11 @@ class Sink {
   virtual bool Wants(const ObserverSet& /*set*/, bool /*plain*/) const { return true; }
   virtual void BeginSet(const ObserverSet& /*set*/, bool /*plain*/) {}
   virtual void WriteBlock(const BlockView& block) = 0;
+  // Does everything Finish does except the commit (flushes and closes the
+  // temporary file, checks and formats what it prints) and returns true:
+  // Finish then only commits. The default returns false: Finish does it
+  // all (a sink whose file is committed where it is closed).
+  virtual bool Close(const ConvergenceSummary& /*convergence*/) { return false; }
   virtual void Finish(const ConvergenceSummary& convergence) = 0;
 };
 
@@ -89,6 +100,7 @@ class CsvSink final : public Sink {
   CsvSink& operator=(const CsvSink&) = delete;
 
   void WriteBlock(const BlockView& block) override;
+  bool Close(const ConvergenceSummary& convergence) override;
   void Finish(const ConvergenceSummary& convergence) override;
 
  private:
@@ -97,13 +109,15 @@ class CsvSink final : public Sink {
 };
 
 // The text report of the plain observer list, in the spirit of the 1969
-// print, written to `out` on Finish (a case with only observer sets gets a
-// one-line note instead).
+// print: the blocks are gathered (every observer of the list), the report
+// is formatted on Close and written to `out` on Finish (a case with only
+// observer sets gets a one-line note instead).
 class ReportSink final : public Sink {
  public:
   ReportSink(const Case& rotor_case, std::ostream& out);
   bool Wants(const ObserverSet& set, bool plain) const override;
   void WriteBlock(const BlockView& block) override;
+  bool Close(const ConvergenceSummary& convergence) override;
   void Finish(const ConvergenceSummary& convergence) override;
 
  private:
@@ -111,6 +125,9 @@ class ReportSink final : public Sink {
   std::ostream& out_;
   Footprint points_;
   BlockLevels levels_;
+  std::size_t gathered_ = 0;  // observers of the list received so far
+  std::string text_;          // the report, formatted on Close
+  bool closed_ = false;
 };
 
 // One whole Footprint of the case's plain observer list into a file or a

@@ -28,12 +28,17 @@ void CsvFile::Check(bool ok) const {
 
 void CsvFile::Write(std::string_view text) { Check(std::fwrite(text.data(), 1, text.size(), f_) == text.size()); }
 
-void CsvFile::Commit() {
+void CsvFile::Close() {
+  if (f_ == nullptr) return;
   Check(std::fflush(f_) == 0 && std::ferror(f_) == 0);
   // fclose writes what is still buffered: a full disk can show up here too.
   const int closed = std::fclose(f_);
   f_ = nullptr;
   if (closed != 0) Fail(std::strerror(errno));
+}
+
+void CsvFile::Commit() {
+  Close();
   out_.Commit();
 }
 

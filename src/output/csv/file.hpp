@@ -7,7 +7,8 @@
 //
 //   CsvFile csv(path, "observer,x_m\n");
 //   csv.Write("1,0\n");
-//   csv.Commit();   // flush, close, rename
+//   csv.Close();    // flush, close (optional: Commit closes first)
+//   csv.Commit();   // rename
 #pragma once
 
 #include <cstdio>
@@ -29,7 +30,9 @@ class CsvFile {
 
   const std::string& path() const { return path_; }
   void Write(std::string_view text);
-  // Flushes, closes and renames onto the target.
+  // Flushes and closes the temporary file: every write error shows up here.
+  void Close();
+  // Closes (unless Close did) and renames onto the target.
   void Commit();
   // Throws "cannot write <path>: <reason>".
   [[noreturn]] void Fail(const std::string& reason) const;

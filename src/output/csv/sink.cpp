@@ -163,6 +163,11 @@ void CsvSink::WriteBlock(const BlockView& block) {
       [&](std::size_t, std::size_t slot) { csv.Write(slots[slot]); });
 }
 
+bool CsvSink::Close(const ConvergenceSummary& /*convergence*/) {
+  state_->csv.Close();
+  return true;
+}
+
 void CsvSink::Finish(const ConvergenceSummary& /*convergence*/) { state_->csv.Commit(); }
 
 }  // namespace heron
