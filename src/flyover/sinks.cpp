@@ -218,7 +218,10 @@ void FlyoverHdf5Sink::WriteBlock(const ExposureBlock& block) {
         throw std::runtime_error("cannot write " + s.target + ": " + block.set.name + " point " +
                                  std::to_string(j + 1) + ": " + m.name + " is not finite");
     }
-    Hdf5Handle h = s.Create(s.group, m.name, dims, m.units, m.long_name);
+    // A data variable: with _FillValue, as every snapshot level (no point
+    // holds the fill: the metrics are finite).
+    Hdf5Handle h = CreateDataset(s.check, s.group, m.name, dims, m.units, m.long_name,
+                                 DatasetLayout{s.compression, true, false, kDataFillValue});
     s.Write(h, dims, values, m.name);
     if (s.shape.grid) {
       s.Ok(H5DSattach_scale(h, s.grid.rows, 0), "dimension scale of " + std::string(m.name));

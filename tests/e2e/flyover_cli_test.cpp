@@ -99,6 +99,21 @@ TEST_F(FlyoverCli, Hdf5HoldsTheMetricsOnTheSetsDimensionsAndTheTrack) {
   H5Fclose(file);
 }
 
+TEST_F(FlyoverCli, EveryMetricCarriesTheFillValueOfTheSnapshotLevels) {
+  ASSERT_EQ(Heron("run '" + kSmall.string() + "' -o out.h5"), 0) << err_;
+  const hid_t file = H5Fopen((dir_ / "work" / "out.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  for (const char* set : {"/points/", "/ground/"}) {
+    for (const char* name : {"sel_a", "sel_z", "lasmax", "lafmax", "t_lasmax", "duration_10db"}) {
+      const std::string path = set + std::string(name);
+      double fill = 0.0;
+      ASSERT_GE(H5LTget_attribute_double(file, path.c_str(), "_FillValue", &fill), 0) << path << ": no _FillValue";
+      EXPECT_EQ(fill, 9.969209968386869e36) << path << ": netCDF's default for doubles, as docs/OUTPUT-FORMAT.md";
+    }
+  }
+  H5Fclose(file);
+}
+
 TEST_F(FlyoverCli, ReportIsRefusedBeforeAnyOutputIsWritten) {
   EXPECT_EQ(Heron("run '" + kSmall.string() + "' --report -o out.h5"), 2);
   EXPECT_NE(err_.find("--report: expected a case without [flight]"), std::string::npos) << err_;

@@ -23,6 +23,10 @@
 
 namespace heron {
 
+// The fill value of every data variable (netCDF's default for doubles;
+// docs/OUTPUT-FORMAT.md): where a level is missing, and in _FillValue.
+inline constexpr double kDataFillValue = 9.969209968386869e36;
+
 // How a dataset is stored: chunks of at most 64 x 256 points of a grid (one
 // harmonic of a map tile) or 16,384 observers, shuffled and deflated unless
 // `compression` is 0.
