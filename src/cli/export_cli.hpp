@@ -32,10 +32,11 @@ inline void AddExportOptions(CLI::App& app, ExportOptions& options) {
       "write a level of a grid set of a results file as a GeoTIFF, GeoJSON contour lines and/or "
       "GeoJSON filled bands with their areas, or a source sphere as an AAM/RNM pure-tone sphere (netCDF-3) "
       "and/or a NORAH2 hemisphere (.hem)");
-  app.add_option("FILE", options.input_h5, "HDF5 results of `heron run` (FILE.h5)")
+  // No type name and no check name in the help: "FILE REQUIRED".
+  app.add_option("FILE", options.input_h5, "the HDF5 results (FILE.h5) of `heron run` or `heron sweep`")
       ->required()
-      ->check(CLI::ExistingFile)
-      ->type_name("FILE.h5");
+      ->check(CLI::Validator(CLI::ExistingFile).description(""))
+      ->type_name("");
   app.add_option("--geotiff", options.geotiff_path,
                  "write the level as a one-band Float64 GeoTIFF (nodata -9999: no level)")
       ->type_name("OUT.tif");
@@ -57,11 +58,11 @@ inline void AddExportOptions(CLI::App& app, ExportOptions& options) {
       },
       "contour levels in dB (dB(A) for dba), comma-separated, increasing");
   levels->type_name("L1,L2,...");
+  options.level.clear();  // not given: by the file (RunExport)
   app.add_option("--level", options.level,
-                 "oaspl (dB, default), dba (dB(A)), spl (dB, one harmonic: needs --harmonic); "
-                 "a flyover file: sel_a, sel_z, lasmax or lafmax (dB)")
+                 "oaspl (dB, the default), dba (dB(A)), spl (dB, one harmonic: needs --harmonic); "
+                 "a flyover file: sel_a (the default), sel_z, lasmax or lafmax (dB)")
       ->check(CLI::IsMember({"oaspl", "dba", "spl", "sel_a", "sel_z", "lasmax", "lafmax"}))
-      ->capture_default_str()
       ->type_name("LEVEL");
   app.add_option("--harmonic", options.harmonic,
                  "with --level spl: the blade-passage harmonic number k (1, 2, ...)")
@@ -113,7 +114,9 @@ inline void AddExportOptions(CLI::App& app, ExportOptions& options) {
     }
     if (options.level != "spl" && app.count("--harmonic") > 0) {
       throw CLI::ValidationError("--harmonic", "only applies with --level spl (" +
-                                                   options.level + " sums every harmonic)");
+                                                   (options.level.empty() ? std::string("the default level")
+                                                                          : options.level) +
+                                                   " sums every harmonic)");
     }
   });
 }

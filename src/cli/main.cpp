@@ -56,7 +56,9 @@ int main(int argc, char** argv) {
   heron::mpi::Session mpi_session(argc, argv);
   rank = mpi_session.rank();
 #endif
-  CLI::App app{"HERON: harmonic noise of helicopter rotors at fixed observers", "heron"};
+  CLI::App app{"HERON: harmonic noise of helicopter rotors, at observers moving with the hub (a snapshot "
+               "run) or fixed on the ground (a case with [flight])",
+               "heron"};
   app.set_version_flag("--version", std::string("heron ") + heron::ProgramVersion());
   app.require_subcommand(1);
   CLI::App* run = app.add_subcommand("run", "evaluate a case at every observer");
@@ -77,7 +79,18 @@ int main(int argc, char** argv) {
     std::ostringstream discarded;
     if (rank != 0) return app.exit(e, discarded, discarded) == 0 ? 0 : 2;
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "heron: error: " << e.what() << "\nRun with --help for more information.\n";
+    std::string message = e.what();
+    if (app.get_subcommands().empty()) {
+      // No subcommand parsed: name the word given instead, and the valid ones.
+      const std::string valid = "run, sweep or export";
+      std::string given;
+      for (int i = 1; i < argc && given.empty(); ++i) {
+        if (argv[i][0] != '-') given = argv[i];
+      }
+      message = given.empty() ? "expected a subcommand (" + valid + "), found none"
+                              : "unknown subcommand \"" + given + "\": expected " + valid;
+    }
+    std::cerr << "heron: error: " << message << "\nRun with --help for more information.\n";
     return 2;
   }
 

@@ -72,15 +72,22 @@ void AddEvaluationOptions(CLI::App& command, std::string& mode, RunOptions& opti
                      "exact mode: source samples per revolution, 0 = automatic (default)")
       ->type_name("N");
   command.add_flag("--free-field", options.free_field,
-                   "ignore the case's [atmosphere] temperature and humidity: no absorption");
+                   "ignore the case's [atmosphere] temperature and humidity and its [ground]: no absorption, "
+                   "no ground reflection");
   command.add_option("--compression", compression,
                      "deflate level of the HDF5 datasets, 0 = none (default 1: smaller and slower)")
       ->check(CLI::Range(0, 9))
       ->type_name("LEVEL");
 }
 
+void AddQuietOption(CLI::App& command, bool& quiet) {
+  command.add_flag("-q,--quiet", quiet,
+                   "quiet: on stderr only warnings, errors and the closing summary (no progress bar, no "
+                   "line per case)");
+}
+
 void AddRunOptions(CLI::App& run, RunArguments& args) {
-  run.add_option("CASE", args.case_path, "case file: *.toml, or a HERON 1 card deck")->required();
+  run.add_option("CASE", args.case_path, "case file: *.toml, or a HERON 1 card deck")->required()->type_name("");
   run.add_option("-o,--output", args.hdf5_path, "write the results as HDF5 to OUT.h5")
       ->type_name("OUT.h5");
   run.add_option("--csv", args.csv_path, "write the results as CSV to OUT.csv")
@@ -96,12 +103,13 @@ void AddRunOptions(CLI::App& run, RunArguments& args) {
       ->type_name("N[,M...]");
   run.add_flag("--report", args.report,
                "print the report (in the style of the 1969 print) on stdout");
-  run.add_flag("-q,--quiet", args.quiet, "no progress bar");
+  AddQuietOption(run, args.quiet);
   AddEvaluationOptions(run, args.mode, args.options, args.compression);
   run.add_option("--terms", args.terms,
                  "noise terms: loading, thickness or loading,thickness (default: every term the case has "
                  "data for; thickness needs station volumes, exact mode)")
-      ->check(CLI::IsMember({"default", "loading", "thickness", "loading,thickness", "thickness,loading"}))
+      ->check(CLI::IsMember({"default", "loading", "thickness", "loading,thickness", "thickness,loading"})
+                  .description("{default, loading, thickness, \"loading,thickness\"}"))
       ->type_name("TERMS");
 #ifdef HERON_WITH_MPI
   run.add_option("--schedule", args.schedule,

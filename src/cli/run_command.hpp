@@ -32,6 +32,10 @@ struct RunArguments {
 // discretisation, the threads and the HDF5 compression.
 void AddEvaluationOptions(CLI::App& command, std::string& mode, RunOptions& options, int& compression);
 
+// -q/--quiet, one meaning for `heron run` and `heron sweep`: on stderr only
+// warnings, errors and the closing summary.
+void AddQuietOption(CLI::App& command, bool& quiet);
+
 void AddRunOptions(CLI::App& run, RunArguments& args);
 
 // Runs the case (over MPI when built with it and started on more than one

@@ -11,11 +11,12 @@ void AddSweepOptions(CLI::App& sweep, SweepArguments& args) {
   SweepRequest& r = args.request;
   sweep.add_option("LIST", r.list_path,
                    "case files, one per line, or a TOML file with cases = [...]; relative to LIST")
-      ->required();
+      ->required()
+      ->type_name("");
   sweep.add_option("-o,--output", r.hdf5_path, "the HDF5 file (default: <LIST stem>.h5)")
       ->type_name("OUT.h5");
   AddEvaluationOptions(sweep, args.mode, r.options, r.compression);
-  sweep.add_flag("-q,--quiet", r.quiet, "only errors and the final summary");
+  AddQuietOption(sweep, r.quiet);
 }
 
 int RunSweepCommand(SweepArguments& args, const std::string& history) {

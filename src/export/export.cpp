@@ -113,7 +113,7 @@ ExportSummary ExportSourceSphere(const ExportOptions& options) {
   const std::string option = options.aam_sphere_path.empty() ? "--norah2-sphere " + options.norah2_sphere_path
                                                               : "--aam-sphere " + options.aam_sphere_path;
   if (!options.geotiff_path.empty() || !options.contours_path.empty() || !options.bands_path.empty() ||
-      options.harmonic != 0 || options.level != "oaspl") {
+      options.harmonic != 0 || (!options.level.empty() && options.level != "oaspl")) {
     ThrowInputError(option, "",
                     "--aam-sphere and --norah2-sphere alone (with --set and --source only: they write every harmonic)",
                     "--geotiff, --contours, --bands, --level or --harmonic beside them");
@@ -152,8 +152,10 @@ ExportSummary ExportSourceSphere(const ExportOptions& options) {
 
 }  // namespace
 
-ExportSummary RunExport(const ExportOptions& options) {
-  if (!options.aam_sphere_path.empty() || !options.norah2_sphere_path.empty()) return ExportSourceSphere(options);
+ExportSummary RunExport(const ExportOptions& given) {
+  if (!given.aam_sphere_path.empty() || !given.norah2_sphere_path.empty()) return ExportSourceSphere(given);
+  ExportOptions options = given;
+  if (options.level.empty()) options.level = DefaultLevel(options.input_h5);
   if (options.geotiff_path.empty() && options.contours_path.empty() && options.bands_path.empty()) {
     ThrowInputError("heron export", "",
                     "--geotiff OUT.tif, --contours OUT.geojson, --bands OUT.geojson, --aam-sphere OUT.nc and/or "
@@ -182,7 +184,7 @@ ExportSummary RunExport(const ExportOptions& options) {
   }
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = i + 1; j < 3; ++j) {
-      if (!outputs[i].second->empty() && *outputs[i].second == *outputs[j].second) {
+      if (!outputs[i].second->empty() && SameFile(*outputs[i].second, *outputs[j].second)) {
         ThrowInputError(*outputs[i].second, "",
                         std::string("different paths for ") + outputs[i].first + " and " + outputs[j].first,
                         "the same path");

@@ -51,10 +51,11 @@ class ResultsFile {
   explicit ResultsFile(const std::string& path) : path_(path), check_(path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
-      throw std::runtime_error("cannot read " + path + ": no such file");
+      throw InputError("cannot read " + path + ": no such file");
     }
     if (H5Fis_hdf5(path.c_str()) <= 0) {
-      throw std::runtime_error("cannot read " + path + ": not an HDF5 file");
+      throw InputError("cannot read " + path + ": not an HDF5 file (expected the results of heron run or heron "
+                       "sweep)");
     }
     file_ = Hdf5Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file_.valid()) throw std::runtime_error("cannot read " + path + ": H5Fopen failed");
@@ -257,6 +258,12 @@ void ReadGeoreference(const ResultsFile& file, hid_t group, hid_t dataset, Field
 
 }  // namespace
 
+std::string DefaultLevel(const std::string& input_h5) {
+  QuietHdf5 quiet;
+  const ResultsFile file(input_h5);
+  return file.StringAttribute(file.root(), "/", "run").value_or("") == "flyover" ? "sel_a" : "oaspl";
+}
+
 Field ReadField(const ExportOptions& options) {
   QuietHdf5 quiet;
   const ResultsFile file(options.input_h5);
@@ -315,8 +322,14 @@ Field ReadField(const ExportOptions& options) {
                     Quoted(field.source) + " (no variable " + field.variable + ")");
   }
   if (!file.IsDataset(group.get(), name)) {
+    // Which of the levels --level names this set does hold.
+    std::vector<std::string> held;
+    for (const char* level : {"oaspl", "dba", "sel_a", "sel_z", "lasmax", "lafmax"}) {
+      if (file.IsDataset(group.get(), level)) held.push_back(level);
+    }
+    const bool list = !held.empty() && field.source == "total";
     ThrowInputError(file.path(), field.variable, "the variable " + name + " in " + where,
-                    "no such variable");
+                    "no such variable" + (list ? " (" + where + " holds --level " + JoinList(held) + ")" : ""));
   }
   for (const char* axis : {"x", "y"}) {
     if (!file.IsDataset(group.get(), axis)) {

@@ -55,6 +55,10 @@ struct SourceSphereField {
 // `options.source` (default: the set's first). Errors as for ReadField.
 SourceSphereField ReadSourceSphere(const ExportOptions& options);
 
+// The level `heron export` reads when --level is not given: sel_a for a
+// flyover file (root attribute run = "flyover"), else oaspl.
+std::string DefaultLevel(const std::string& input_h5);
+
 // The field `options` name (input_h5, set, level, source, harmonic). Throws
 // heron::InputError for what the file does not hold and std::runtime_error
 // for an unreadable file or object, as RunExport documents (export.hpp).

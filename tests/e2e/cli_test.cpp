@@ -446,6 +446,55 @@ TEST_F(Cli, ReportHoldsEveryObserverOfAListLongerThanOneBlock) {
   EXPECT_EQ(WorkFiles(), (std::vector<std::string>{"out.csv", "out.h5"}));
 }
 
+TEST_F(Cli, AnUnknownSubcommandIsNamedWithTheValidOnes) {
+  const Result r = Heron("frobnicate");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("heron: error: unknown subcommand \"frobnicate\": expected run, sweep or export"),
+            std::string::npos)
+      << r.err;
+  const Result none = Heron("");
+  EXPECT_EQ(none.exit_code, 2) << none.err;
+  EXPECT_NE(none.err.find("expected a subcommand (run, sweep or export), found none"), std::string::npos) << none.err;
+}
+
+TEST_F(Cli, HelpSaysWhatTheOptionsDo) {
+  const std::string top = Heron("--help").out;
+  EXPECT_EQ(top.find("at fixed observers"), std::string::npos) << top;
+  EXPECT_NE(top.find("observers moving with the hub"), std::string::npos) << top;
+  EXPECT_NE(top.find("fixed on the ground"), std::string::npos) << top;
+  const std::string run = Heron("run --help").out;
+  EXPECT_NE(run.find("--free-field"), std::string::npos);
+  EXPECT_NE(run.find("no absorption, no ground reflection"), std::string::npos) << run;
+  EXPECT_NE(run.find("TERMS:{default, loading, thickness, \"loading,thickness\"}"), std::string::npos) << run;
+  EXPECT_NE(run.find("CASE REQUIRED"), std::string::npos) << run;
+  const std::string exported = Heron("export --help").out;
+  EXPECT_NE(exported.find("FILE REQUIRED"), std::string::npos) << exported;
+  EXPECT_EQ(exported.find("FILE.h5:FILE"), std::string::npos) << exported;
+  // -q means one thing in both subcommands.
+  const auto quiet = [](const std::string& help) {
+    const std::size_t at = help.find("-q,--quiet");
+    return at == std::string::npos ? std::string() : help.substr(at, help.find('\n', at) - at);
+  };
+  EXPECT_NE(quiet(run), "");
+  EXPECT_EQ(quiet(run), quiet(Heron("sweep --help").out));
+}
+
+TEST_F(Cli, ExportOfAFlyoverFileDefaultsToSelAAndNonHdf5InputIsBadInput) {
+  const std::string flyover = Quote(kSource / "tests" / "data" / "flyover" / "h34-flyover-small.toml");
+  ASSERT_EQ(Heron("run " + flyover + " -o fly.h5").exit_code, 0);
+  const Result sel = Heron("export fly.h5 --geotiff sel.tif");
+  EXPECT_EQ(sel.exit_code, 0) << sel.err;
+  EXPECT_NE(sel.err.find("/ground/sel_a"), std::string::npos) << sel.err;
+  const Result oaspl = Heron("export fly.h5 --geotiff o.tif --level oaspl");
+  EXPECT_EQ(oaspl.exit_code, 2) << oaspl.err;
+  EXPECT_NE(oaspl.err.find("(/ground holds --level sel_a, sel_z, lasmax, lafmax)"), std::string::npos) << oaspl.err;
+  std::ofstream(work() / "text.h5") << "not HDF5\n";
+  const Result text = Heron("export text.h5 --geotiff t.tif");
+  EXPECT_EQ(text.exit_code, 2) << text.err;
+  EXPECT_NE(text.err.find("cannot read text.h5: not an HDF5 file"), std::string::npos) << text.err;
+  EXPECT_EQ(WorkFiles(), (std::vector<std::string>{"fly.h5", "sel.tif", "text.h5"}));
+}
+
 TEST_F(Cli, EveryUsageErrorExitsTwo) {
   const std::vector<std::string> usage = {
       "", "run", "run " + kH151 + " --threads -1", "run " + kH151 + " --harmonics 0",

@@ -507,7 +507,7 @@ TEST(ExportCli, ParsesTheOptions) {
   EXPECT_EQ(p.options.level, "spl");
   EXPECT_EQ(p.options.source, "rotor1");
   EXPECT_EQ(p.options.set, "ground");
-  EXPECT_EQ(ParseExport({"--geotiff", "o.tif"}).options.level, "oaspl");
+  EXPECT_EQ(ParseExport({"--geotiff", "o.tif"}).options.level, "") << "not given: by the file (RunExport)";
 }
 
 TEST(ExportCli, RejectsBadCombinationsAndLevels) {

@@ -30,7 +30,10 @@ namespace heron {
 struct ExportOptions {
   std::string input_h5;  // results file of `heron run`
   std::string set;       // observer-set group; empty: the first grid set of `observer_sets`
-  std::string level = "oaspl";  // "oaspl" (dB), "dba" (dB(A)) or "spl" (dB, one harmonic)
+  // "oaspl" (dB), "dba" (dB(A)), "spl" (dB, one harmonic); a flyover file's
+  // "sel_a", "sel_z", "lasmax" or "lafmax". Empty: sel_a for a flyover
+  // file, else oaspl.
+  std::string level = "oaspl";
   // Source tag (`rotor1`, `rotors1_2`, ...). Empty: `total` for oaspl/dba (the
   // variables `oaspl`, `dba`), the first tag of the set's `sources` for spl.
   std::string source;
