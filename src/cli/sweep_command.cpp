@@ -1,9 +1,16 @@
 #include "cli/sweep_command.hpp"
 
 #include <filesystem>
+#include <iostream>
 
 #include "cli/output_checks.hpp"
 #include "cli/run_command.hpp"
+#include "heron/base/error.hpp"
+#include "heron/base/output_file.hpp"
+
+#ifdef HERON_WITH_MPI
+#include "mpi/session.hpp"
+#endif
 
 namespace heron::cli {
 
@@ -22,13 +29,25 @@ void AddSweepOptions(CLI::App& sweep, SweepArguments& args) {
 int RunSweepCommand(SweepArguments& args, const std::string& history) {
   FromString(args.mode, args.request.options.mode);  // IsMember has vetted the text
   args.request.history = history;
-  // The list file against -o (or its default, as RunSweep names it); the
-  // cases the list names are read inside RunSweep.
+  // The list file against -o (or its default, as RunSweep names it), and
+  // -o writable, before any case runs; the cases the list names are read
+  // inside RunSweep.
   const std::string output = args.request.hdf5_path.empty()
                                  ? std::filesystem::path(args.request.list_path).stem().string() + ".h5"
                                  : args.request.hdf5_path;
-  CheckOutputPaths({{"the sweep list", args.request.list_path}},
-                   {{args.request.hdf5_path.empty() ? "the default output" : "-o", output}});
+  const Failure refused = CaptureFailure([&] {
+    CheckOutputPaths({{"the sweep list", args.request.list_path}},
+                     {{args.request.hdf5_path.empty() ? "the default output" : "-o", output}});
+    CheckWritable(output);
+  });
+  if (refused.code != 0) {
+    int rank = 0;
+#ifdef HERON_WITH_MPI
+    rank = mpi::WorldRank();  // every rank refuses alike; one says so
+#endif
+    if (rank == 0) std::cerr << "heron: error: " << refused.message << "\n";
+    return refused.code;
+  }
   return RunSweep(args.request);
 }
 

@@ -240,6 +240,8 @@ TEST_F(Robustness, UnwritableTargetsAreFoundBeforeTheEvaluation) {
       {{"run", flyover, "--history", "adir", "--observer", "1"}, "cannot write adir: Is a directory"},
       {{"run", flyover, "--wav", "no-such-dir/s.wav", "--observer", "1"},
        "cannot write no-such-dir/s.wav: cannot create"},
+      {{"sweep", (kSource / "tests" / "mpi" / "sweep" / "sweep.txt").string(), "-o", "adir"},
+       "cannot write adir: Is a directory"},
   };
   for (const auto& c : cases) {
     const pid_t pid = Start(c.args, "evaluation");
