@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/flyover_command.hpp"
+#include "cli/output_checks.hpp"
 #include "heron/input/config_reader.hpp"
 #include "heron/base/error.hpp"
 #include "heron/run/run.hpp"
@@ -71,15 +72,22 @@ void AddEvaluationOptions(CLI::App& command, std::string& mode, RunOptions& opti
                      "exact mode: source samples per revolution, 0 = automatic (default)")
       ->type_name("N");
   command.add_flag("--free-field", options.free_field,
-                   "ignore the case's [atmosphere] temperature and humidity: no absorption");
+                   "ignore the case's [atmosphere] temperature and humidity and its [ground]: no absorption, "
+                   "no ground reflection");
   command.add_option("--compression", compression,
                      "deflate level of the HDF5 datasets, 0 = none (default 1: smaller and slower)")
       ->check(CLI::Range(0, 9))
       ->type_name("LEVEL");
 }
 
+void AddQuietOption(CLI::App& command, bool& quiet) {
+  command.add_flag("-q,--quiet", quiet,
+                   "quiet: on stderr only warnings, errors and the closing summary (no progress bar, no "
+                   "line per case)");
+}
+
 void AddRunOptions(CLI::App& run, RunArguments& args) {
-  run.add_option("CASE", args.case_path, "case file: *.toml, or a HERON 1 card deck")->required();
+  run.add_option("CASE", args.case_path, "case file: *.toml, or a HERON 1 card deck")->required()->type_name("");
   run.add_option("-o,--output", args.hdf5_path, "write the results as HDF5 to OUT.h5")
       ->type_name("OUT.h5");
   run.add_option("--csv", args.csv_path, "write the results as CSV to OUT.csv")
@@ -95,18 +103,44 @@ void AddRunOptions(CLI::App& run, RunArguments& args) {
       ->type_name("N[,M...]");
   run.add_flag("--report", args.report,
                "print the report (in the style of the 1969 print) on stdout");
-  run.add_flag("-q,--quiet", args.quiet, "no progress bar");
+  AddQuietOption(run, args.quiet);
   AddEvaluationOptions(run, args.mode, args.options, args.compression);
   run.add_option("--terms", args.terms,
                  "noise terms: loading, thickness or loading,thickness (default: every term the case has "
                  "data for; thickness needs station volumes, exact mode)")
-      ->check(CLI::IsMember({"default", "loading", "thickness", "loading,thickness", "thickness,loading"}))
+      ->check(CLI::IsMember({"default", "loading", "thickness", "loading,thickness", "thickness,loading"})
+                  .description("{default, loading, thickness, \"loading,thickness\"}"))
       ->type_name("TERMS");
 #ifdef HERON_WITH_MPI
   run.add_option("--schedule", args.schedule,
                  "under mpirun: dynamic (default: a work queue) or static (blocks dealt round-robin)")
       ->check(CLI::IsMember({"dynamic", "static"}));
 #endif
+}
+
+std::vector<NamedPath> RunOutputs(const RunArguments& args, bool default_output) {
+  std::vector<NamedPath> outputs;
+  if (!args.hdf5_path.empty()) outputs.push_back({default_output ? "the default output" : "-o", args.hdf5_path});
+  if (!args.csv_path.empty()) outputs.push_back({"--csv", args.csv_path});
+  if (!args.history_path.empty()) outputs.push_back({"--history", args.history_path});
+  if (!args.wav_path.empty()) outputs.push_back({"--wav", args.wav_path});
+  return outputs;
+}
+
+std::vector<NamedPath> RunInputs(const std::string& case_path, const Case* rotor_case) {
+  std::vector<NamedPath> inputs{{"the case file", case_path}};
+  if (rotor_case != nullptr && rotor_case->flight) {
+    for (const FlightStage& stage : rotor_case->flight->stages) {
+      if (!stage.state) continue;
+      // origin: "case.toml:23:1: flight.leg[1]"
+      const std::size_t split = stage.origin.rfind(": ");
+      const std::string leg = split == std::string::npos ? stage.origin
+                                                         : stage.origin.substr(split + 2) + " (" +
+                                                               stage.origin.substr(0, split) + ")";
+      inputs.push_back({"the case file of " + leg + ":", stage.state->source_name});
+    }
+  }
+  return inputs;
 }
 
 int ConvergenceStatus(Mode mode, const ConvergenceSummary& convergence) {
@@ -148,6 +182,16 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
     return 2;
   }
   if (mpi::WorldSize() > 1) {
+    // The legs' case files are checked by the serial path only: here the
+    // ranks read the case inside the distributed run.
+    const Failure refused = CaptureFailure([&] {
+      CheckOutputPaths(RunInputs(args.case_path, nullptr), RunOutputs(args, default_output));
+      CheckOutputsWritable(RunOutputs(args, default_output));
+    });
+    if (refused.code != 0) {
+      if (mpi::WorldRank() == 0) std::cerr << "heron: error: " << refused.message << "\n";
+      return refused.code;
+    }
     mpi::RunRequest request{args.case_path, args.hdf5_path, args.csv_path, args.report, args.options, history,
                             args.schedule == "static" ? mpi::Schedule::kStatic : mpi::Schedule::kDynamic,
                             args.compression};
@@ -160,13 +204,18 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
       PrintEpilogue(default_output ? args.hdf5_path : "", args.options.as_printed, result.summary_line,
                     result.summary.convergence.criterion);
     }
-    return result.flyover ? 0 : ConvergenceStatus(args.options.mode, result.summary.convergence);
+    // Snapshot and flyover runs alike: exit 3 when the criterion failed.
+    if (Converged(args.options.mode, result.summary.convergence)) return 0;
+    return result.root ? ConvergenceStatus(args.options.mode, result.summary.convergence) : kNotConvergedStatus;
   }
 #endif
   args.options.Validate();  // before any output file is created
 
   const Case rotor_case = ReadCase(args.case_path);
   for (const std::string& w : rotor_case.warnings) std::cerr << "heron: warning: " << w << "\n";
+  // Before anything is computed or created: no output replaces an input or
+  // another output (exit 2), and every output can be written (exit 1).
+  CheckOutputPaths(RunInputs(args.case_path, &rotor_case), RunOutputs(args, default_output));
   if (rotor_case.flight) return RunFlyoverCommand(args, rotor_case, history, default_output, start);
   if (listening || !args.observers.empty()) {
     throw InputError(args.case_path + ": " +
@@ -174,6 +223,7 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
                      ": expected a flyover case (with [flight]: fixed observers hearing a flight path), found a "
                      "case without [flight]");
   }
+  CheckOutputsWritable(RunOutputs(args, default_output));
   std::vector<std::unique_ptr<Sink>> owned;
   if (!args.hdf5_path.empty()) {
     owned.push_back(std::make_unique<Hdf5Sink>(args.hdf5_path, rotor_case, args.options, history,

@@ -82,6 +82,11 @@ void FlyoverCsvSink::WriteBlock(const ExposureBlock& block) {
   }
 }
 
+bool FlyoverCsvSink::Close(const ConvergenceSummary& /*convergence*/) {
+  state_->csv.Close();
+  return true;
+}
+
 void FlyoverCsvSink::Finish(const ConvergenceSummary& /*convergence*/) { state_->csv.Commit(); }
 
 struct FlyoverHdf5Sink::State final : CoordinateWriter {
@@ -213,7 +218,10 @@ void FlyoverHdf5Sink::WriteBlock(const ExposureBlock& block) {
         throw std::runtime_error("cannot write " + s.target + ": " + block.set.name + " point " +
                                  std::to_string(j + 1) + ": " + m.name + " is not finite");
     }
-    Hdf5Handle h = s.Create(s.group, m.name, dims, m.units, m.long_name);
+    // A data variable: with _FillValue, as every snapshot level (no point
+    // holds the fill: the metrics are finite).
+    Hdf5Handle h = CreateDataset(s.check, s.group, m.name, dims, m.units, m.long_name,
+                                 DatasetLayout{s.compression, true, false, kDataFillValue});
     s.Write(h, dims, values, m.name);
     if (s.shape.grid) {
       s.Ok(H5DSattach_scale(h, s.grid.rows, 0), "dimension scale of " + std::string(m.name));
@@ -225,8 +233,9 @@ void FlyoverHdf5Sink::WriteBlock(const ExposureBlock& block) {
   }
 }
 
-void FlyoverHdf5Sink::Finish(const ConvergenceSummary& convergence) {
+bool FlyoverHdf5Sink::Close(const ConvergenceSummary& convergence) {
   State& s = *state_;
+  if (!s.file.valid()) return true;
   std::string names;
   for (const std::string& n : s.set_names) names += (names.empty() ? "" : ",") + n;
   s.check.WriteStringAttribute(s.file, "observer_sets", names);
@@ -234,7 +243,12 @@ void FlyoverHdf5Sink::Finish(const ConvergenceSummary& convergence) {
   s.CloseSet();
   s.Ok(H5Fflush(s.file, H5F_SCOPE_GLOBAL), "flush");
   s.file.Reset();
-  s.output.Commit();
+  return true;
+}
+
+void FlyoverHdf5Sink::Finish(const ConvergenceSummary& convergence) {
+  Close(convergence);
+  state_->output.Commit();
 }
 
 }  // namespace heron

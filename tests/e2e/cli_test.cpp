@@ -411,6 +411,117 @@ TEST_F(Cli, RunThatDoesNotConvergeExitsThreeNamingTheObservers) {
   EXPECT_EQ(WorkFiles(), std::vector<std::string>{"out.csv"}) << "the outputs are still written";
 }
 
+TEST_F(Cli, AnOutputThatIsAnInputOrAnotherOutputIsRefusedAndNothingIsWritten) {
+  fs::copy_file(kSource / "configs" / "h151.deck", work() / "case.deck");
+  fs::create_directories(work() / "sub");
+  fs::create_symlink("../case.deck", work() / "sub" / "link.deck");
+  const std::string original = ReadFile(work() / "case.deck");
+  const struct {
+    std::string arguments, message;
+  } cases[] = {
+      {"run case.deck --csv case.deck", "--csv case.deck: expected an output path other than the inputs, found "
+                                        "the case file case.deck (the same file)"},
+      {"run case.deck -o case.deck", "-o case.deck: expected an output path other than the inputs"},
+      {"run case.deck -o ./sub/../case.deck", "-o ./sub/../case.deck: expected an output path other than the inputs"},
+      {"run case.deck --csv sub/link.deck", "--csv sub/link.deck: expected an output path other than the inputs"},
+      {"run sub/link.deck --csv case.deck", "found the case file sub/link.deck (the same file)"},
+      {"run case.deck -o x --csv x", "--csv x: expected a path of its own for each output, found the path of -o x"},
+      {"run case.deck -o x --csv ./sub/../x", "--csv ./sub/../x: expected a path of its own for each output"},
+  };
+  for (const auto& c : cases) {
+    const Result r = Heron(c.arguments);
+    EXPECT_EQ(r.exit_code, 2) << c.arguments << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.arguments << ": " << r.err;
+    EXPECT_EQ(WorkFiles(), (std::vector<std::string>{"case.deck", "sub"})) << c.arguments;
+    EXPECT_EQ(ReadFile(work() / "case.deck"), original) << c.arguments;
+  }
+}
+
+TEST_F(Cli, SweepRefusesAnOutputThatIsItsList) {
+  std::ofstream(work() / "list.txt") << (kSource / "configs" / "h151.deck").string() << "\n";
+  const std::string original = ReadFile(work() / "list.txt");
+  const Result r = Heron("sweep list.txt -o ./list.txt");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("-o ./list.txt: expected an output path other than the inputs, found the sweep list "
+                       "list.txt"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(WorkFiles(), std::vector<std::string>{"list.txt"});
+  EXPECT_EQ(ReadFile(work() / "list.txt"), original);
+}
+
+TEST_F(Cli, ReportHoldsEveryObserverOfAListLongerThanOneBlock) {
+  // 20,000 listed observers arrive at the sinks in more than one block.
+  std::string observers = "observers = [";
+  for (int j = 0; j < 20000; ++j) {
+    observers += (j > 0 ? ", [" : "[") + std::to_string(-600 + 6 * (j % 200)) + ".0, " +
+                 std::to_string(-600 + 6 * (j / 200)) + ".0, 0.0]";
+  }
+  observers += "]";
+  std::string text = ReadFile(kSource / "configs" / "h34-level-flight.toml");
+  const std::size_t at = text.find("\nobservers = [[") + 1;
+  ASSERT_NE(at, 0u);
+  text.replace(at, text.find('\n', at) - at, observers);
+  std::ofstream(base_ / "many.toml") << text;
+  const Result r = Heron("run " + Quote(base_ / "many.toml") + " -o out.h5 --csv out.csv --report -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t listed = 0;
+  for (std::size_t p = r.out.find("\n  OBSERVER "); p != std::string::npos; p = r.out.find("\n  OBSERVER ", p + 1))
+    ++listed;
+  EXPECT_EQ(listed, 20000u) << "one table per observer of the one rotor";
+  EXPECT_NE(r.out.find("OBSERVER 20000   X, Y, Z = "), std::string::npos);
+  EXPECT_EQ(WorkFiles(), (std::vector<std::string>{"out.csv", "out.h5"}));
+}
+
+TEST_F(Cli, AnUnknownSubcommandIsNamedWithTheValidOnes) {
+  const Result r = Heron("frobnicate");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("heron: error: unknown subcommand \"frobnicate\": expected run, sweep or export"),
+            std::string::npos)
+      << r.err;
+  const Result none = Heron("");
+  EXPECT_EQ(none.exit_code, 2) << none.err;
+  EXPECT_NE(none.err.find("expected a subcommand (run, sweep or export), found none"), std::string::npos) << none.err;
+}
+
+TEST_F(Cli, HelpSaysWhatTheOptionsDo) {
+  const std::string top = Heron("--help").out;
+  EXPECT_EQ(top.find("at fixed observers"), std::string::npos) << top;
+  EXPECT_NE(top.find("observers moving with the hub"), std::string::npos) << top;
+  EXPECT_NE(top.find("fixed on the ground"), std::string::npos) << top;
+  const std::string run = Heron("run --help").out;
+  EXPECT_NE(run.find("--free-field"), std::string::npos);
+  EXPECT_NE(run.find("no absorption, no ground reflection"), std::string::npos) << run;
+  EXPECT_NE(run.find("TERMS:{default, loading, thickness, \"loading,thickness\"}"), std::string::npos) << run;
+  EXPECT_NE(run.find("CASE REQUIRED"), std::string::npos) << run;
+  const std::string exported = Heron("export --help").out;
+  EXPECT_NE(exported.find("FILE REQUIRED"), std::string::npos) << exported;
+  EXPECT_EQ(exported.find("FILE.h5:FILE"), std::string::npos) << exported;
+  // -q means one thing in both subcommands.
+  const auto quiet = [](const std::string& help) {
+    const std::size_t at = help.find("-q,--quiet");
+    return at == std::string::npos ? std::string() : help.substr(at, help.find('\n', at) - at);
+  };
+  EXPECT_NE(quiet(run), "");
+  EXPECT_EQ(quiet(run), quiet(Heron("sweep --help").out));
+}
+
+TEST_F(Cli, ExportOfAFlyoverFileDefaultsToSelAAndNonHdf5InputIsBadInput) {
+  const std::string flyover = Quote(kSource / "tests" / "data" / "flyover" / "h34-flyover-small.toml");
+  ASSERT_EQ(Heron("run " + flyover + " -o fly.h5").exit_code, 0);
+  const Result sel = Heron("export fly.h5 --geotiff sel.tif");
+  EXPECT_EQ(sel.exit_code, 0) << sel.err;
+  EXPECT_NE(sel.err.find("/ground/sel_a"), std::string::npos) << sel.err;
+  const Result oaspl = Heron("export fly.h5 --geotiff o.tif --level oaspl");
+  EXPECT_EQ(oaspl.exit_code, 2) << oaspl.err;
+  EXPECT_NE(oaspl.err.find("(/ground holds --level sel_a, sel_z, lasmax, lafmax)"), std::string::npos) << oaspl.err;
+  std::ofstream(work() / "text.h5") << "not HDF5\n";
+  const Result text = Heron("export text.h5 --geotiff t.tif");
+  EXPECT_EQ(text.exit_code, 2) << text.err;
+  EXPECT_NE(text.err.find("cannot read text.h5: not an HDF5 file"), std::string::npos) << text.err;
+  EXPECT_EQ(WorkFiles(), (std::vector<std::string>{"fly.h5", "sel.tif", "text.h5"}));
+}
+
 TEST_F(Cli, EveryUsageErrorExitsTwo) {
   const std::vector<std::string> usage = {
       "", "run", "run " + kH151 + " --threads -1", "run " + kH151 + " --harmonics 0",
