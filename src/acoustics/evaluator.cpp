@@ -233,8 +233,8 @@ ObserverOutcome EvaluateRotorAtObserver(const Case& rc, const PhaseOne& phase_on
       // The harmonic's complex amplitude is C + iS in the e^{-i omega t}
       // convention of the reflection coefficient, at the frequency the image
       // point hears (the ground is at rest in the air).
-      const std::complex<double> q = SphericalReflectionCoefficient(
-          2.0 * kPi * f / rc.c0, image_d, cos_theta, DelanyBazleyAdmittance(f, ground.flow_resistivity_kpa_s_m2));
+      const std::complex<double> beta = GroundAdmittance(ground.impedance_model, f, ground.flow_resistivity_kpa_s_m2);
+      const std::complex<double> q = SphericalReflectionCoefficient(2.0 * kPi * f / rc.c0, image_d, cos_theta, beta);
       const std::complex<double> reflected = a * q * std::complex<double>(w.C[k], w.S[k]);
       spec.p_cos_pa[j * K + k] += reflected.real();
       spec.p_sin_pa[j * K + k] += reflected.imag();

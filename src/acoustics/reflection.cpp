@@ -15,6 +15,16 @@ std::complex<double> DelanyBazleyAdmittance(double f, double sigma) {
   return 1.0 / z;
 }
 
+std::complex<double> MikiAdmittance(double f, double sigma) {
+  const double power = std::pow(f / sigma, -0.632);
+  const std::complex<double> z(1.0 + 5.50 * power, 8.43 * power);
+  return 1.0 / z;
+}
+
+std::complex<double> GroundAdmittance(ImpedanceModel model, double f, double sigma) {
+  return model == ImpedanceModel::kMiki ? MikiAdmittance(f, sigma) : DelanyBazleyAdmittance(f, sigma);
+}
+
 std::complex<double> SphericalReflectionCoefficient(double k, double r2, double cos_theta,
                                                     std::complex<double> beta) {
   using namespace std::complex_literals;

@@ -19,6 +19,14 @@ std::optional<double> SurfaceFlowResistivity(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view ImpedanceModelKey(ImpedanceModel model) {
+  return model == ImpedanceModel::kMiki ? "miki" : "delany_bazley";
+}
+
+std::string_view ImpedanceModelName(ImpedanceModel model) {
+  return model == ImpedanceModel::kMiki ? "Miki" : "Delany-Bazley";
+}
+
 double SpeedOfSoundInAir(double temperature_k) { return 343.2 * std::sqrt(temperature_k / 293.15); }
 
 }  // namespace heron

@@ -245,7 +245,9 @@ std::string DescribePropagation(const Case& rotor_case, bool free_field) {
   if (!rotor_case.ground) return text + ", no ground";
   const Ground& g = *rotor_case.ground;
   if (g.rigid()) return text + ", rigid ground at Z = " + FormatNumber(g.height) + " m";
-  text += ", impedance ground at Z = " + FormatNumber(g.height) + " m (Delany-Bazley, " +
+  // The default model's text is the one written before Miki's was offered.
+  text += ", impedance ground at Z = " + FormatNumber(g.height) + " m (" +
+          std::string(ImpedanceModelName(g.impedance_model)) + ", " +
           (rotor_case.ground_surface.empty() ? std::string() : rotor_case.ground_surface + ", ") + "flow resistivity " +
           FormatNumber(g.flow_resistivity_kpa_s_m2) + " kPa s/m^2; Chien-Soroka spherical-wave reflection)";
   return text;

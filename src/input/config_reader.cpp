@@ -459,7 +459,7 @@ Case ConfigParser::Parse(const std::string& text) {
 }
 
 void ConfigParser::ReadGround(const toml::table& table, Case& rotor_case) {
-  CheckKeys(table, "ground", {"type", "height", "flow_resistivity", "surface"});
+  CheckKeys(table, "ground", {"type", "height", "flow_resistivity", "surface", "impedance_model"});
   const std::optional<std::string> surface = ReadString(table, "ground", "surface", false);
   // A named surface is an impedance ground: it may stand without a type.
   const std::string type = ReadString(table, "ground", "type", false).value_or(surface ? "impedance" : "none");
@@ -474,6 +474,19 @@ void ConfigParser::ReadGround(const toml::table& table, Case& rotor_case) {
   }
   if (surface && type != "impedance") {
     errors_.Add(Where(*table.get("surface")), "ground.surface", impedance_beside, "type = \"" + type + "\"");
+  }
+  const std::optional<std::string> model_key = ReadString(table, "ground", "impedance_model", false);
+  ImpedanceModel model = ImpedanceModel::kDelanyBazley;
+  if (model_key) {
+    if (type != "impedance") {
+      errors_.Add(Where(*table.get("impedance_model")), "ground.impedance_model", impedance_beside,
+                  "type = \"" + type + "\"");
+    } else if (*model_key == ImpedanceModelKey(ImpedanceModel::kMiki)) {
+      model = ImpedanceModel::kMiki;
+    } else if (*model_key != ImpedanceModelKey(ImpedanceModel::kDelanyBazley)) {
+      errors_.Add(Where(*table.get("impedance_model")), "ground.impedance_model",
+                  "\"delany_bazley\" (the default) or \"miki\"", "\"" + *model_key + "\"");
+    }
   }
   if (type == "impedance") {
     if (sigma && surface) {
@@ -496,7 +509,7 @@ void ConfigParser::ReadGround(const toml::table& table, Case& rotor_case) {
   }
   if (type == "rigid" || type == "impedance") {
     const double resistivity = type == "impedance" && sigma && *sigma > 0 ? *sigma : 0.0;
-    rotor_case.ground = Ground{height, resistivity};
+    rotor_case.ground = Ground{height, resistivity, model};
     if (type == "impedance" && surface) rotor_case.ground_surface = *surface;
     rotor_case.ground_origin = Where(table) + ": ground";
   } else if (type != "none") {

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "heron/input/config_reader.hpp"
 #include "heron/run/run.hpp"
 #include "test_cases.hpp"
 
@@ -127,6 +128,63 @@ TEST(ImpedanceGround, GrassAbsorbsPartOfTheReflection) {
     largest_difference = std::max(largest_difference, std::abs(grass.SplDb(0, k) - rigid.SplDb(0, k)));
   }
   EXPECT_GT(largest_difference, 0.05) << "grass should differ from rigid ground somewhere";
+}
+
+TEST(ImpedanceGround, MikiAndDelanyBazleyDifferAtRotorHarmonicsOverGrass) {
+  // The same grass (200 kPa s/m^2) and observers as above, at the rotor's
+  // harmonics (10.8-65 Hz): f / sigma 0.05-0.3 Hz per kPa s/m^2, 30 to 200
+  // times below both models' fitted range (10-1000), where their admittances
+  // part (Miki's |beta| 1.7 to 2 times Delany-Bazley's). The choice must reach the
+  // evaluation: the levels differ by more than 0.1 dB at some harmonic.
+  const HoverRotor hover;
+  Rotor rotor = hover.Build();
+  rotor.hub_position = {0.0, 0.0, 80.0};
+  const std::vector<Vec3> observers = {{200.0, 0.0, 1.2}, {40.0, -50.0, 4.0}};
+  const RotorSpectra delany = FreeAndOverGround(rotor, observers, Ground{0.0, 200.0}).second;
+  const RotorSpectra miki =
+      FreeAndOverGround(rotor, observers, Ground{0.0, 200.0, ImpedanceModel::kMiki}).second;
+  double largest = 0.0;
+  for (std::size_t j = 0; j < observers.size(); ++j) {
+    for (int k = 1; k <= 6; ++k) {
+      const int jj = static_cast<int>(j);
+      largest = std::max(largest, std::abs(miki.SplDb(jj, k) - delany.SplDb(jj, k)));
+    }
+  }
+  std::printf("Miki vs Delany-Bazley over grass: largest difference %.3f dB\n", largest);
+  EXPECT_GT(largest, 0.1) << "impedance_model = \"miki\" should change the levels at low f / sigma";
+}
+
+TEST(ImpedanceGround, ACaseThatChoosesMikiIsHeardDifferentlyOverGrass) {
+  // The key read from a case file reaches the evaluation: a hovering
+  // 4-blade rotor at 217 rpm (blade passage 14.5 Hz, f / sigma = 0.07 over
+  // grass) with and without impedance_model = "miki".
+  const std::string text = R"(units = "si"
+observers = [[200.0, 0.0, 1.2], [60.0, 30.0, 1.2]]
+[atmosphere]
+speed_of_sound = 340.0
+[[rotor]]
+rpm = 217.0
+radius = 8.5
+blades = 4
+hub_position = [0.0, 0.0, 80.0]
+[[rotor.station]]
+r_over_R = 0.75
+normal_force = { cos = [3000.0, 300.0], sin = [150.0] }
+[ground]
+surface = "grass"
+)";
+  RunOptions options;
+  options.harmonics = 6;
+  options.threads = 1;
+  const RotorSpectra delany = EvaluateFootprint(ParseConfig(text, "grass.toml"), options).rotors[0];
+  const RotorSpectra miki =
+      EvaluateFootprint(ParseConfig(text + "impedance_model = \"miki\"\n", "grass-miki.toml"), options).rotors[0];
+  double largest = 0.0;
+  for (int j = 0; j < 2; ++j) {
+    for (int k = 1; k <= 6; ++k) largest = std::max(largest, std::abs(miki.SplDb(j, k) - delany.SplDb(j, k)));
+  }
+  std::printf("a case with impedance_model = \"miki\": largest difference %.3f dB\n", largest);
+  EXPECT_GT(largest, 0.1) << "impedance_model = \"miki\" should change the levels at low f / sigma";
 }
 
 }  // namespace

@@ -469,6 +469,41 @@ TEST(ConfigReader, RejectsUnknownOrContradictorySurfaces) {
                   "ground.surface: expected type = \"impedance\" beside it, found type = \"rigid\"");
 }
 
+TEST(ConfigReader, ImpedanceModelIsDelanyBazleyUnlessMikiIsChosen) {
+  const Case plain = ParseConfig(kSmall + "[ground]\nsurface = \"grass\"\n", "case.toml");
+  EXPECT_EQ(plain.ground->impedance_model, ImpedanceModel::kDelanyBazley) << "the default";
+  const Case named =
+      ParseConfig(kSmall + "[ground]\nsurface = \"grass\"\nimpedance_model = \"delany_bazley\"\n", "case.toml");
+  EXPECT_EQ(named.ground->impedance_model, ImpedanceModel::kDelanyBazley);
+  const Case miki = ParseConfig(
+      kSmall + "[ground]\ntype = \"impedance\"\nflow_resistivity = 200.0\nimpedance_model = \"miki\"\n", "case.toml");
+  ASSERT_TRUE(miki.ground.has_value());
+  EXPECT_EQ(miki.ground->impedance_model, ImpedanceModel::kMiki);
+  EXPECT_DOUBLE_EQ(miki.ground->flow_resistivity_kpa_s_m2, 200.0);
+  // The outputs name the model; the default's description is the one
+  // written before the key existed.
+  EXPECT_NE(DescribePropagation(miki, false).find("(Miki, flow resistivity 200 kPa s/m^2;"), std::string::npos)
+      << DescribePropagation(miki, false);
+  EXPECT_NE(DescribePropagation(plain, false)
+                .find("impedance ground at Z = 0 m (Delany-Bazley, grass, flow resistivity 200 kPa s/m^2; "
+                      "Chien-Soroka spherical-wave reflection)"),
+            std::string::npos)
+      << DescribePropagation(plain, false);
+}
+
+TEST(ConfigReader, RejectsUnknownOrMisplacedImpedanceModels) {
+  EXPECT_REJECTED(kSmall + "[ground]\nsurface = \"grass\"\nimpedance_model = \"Miki\"\n",
+                  "ground.impedance_model: expected \"delany_bazley\" (the default) or \"miki\", found \"Miki\"");
+  EXPECT_REJECTED(kSmall + "[ground]\nsurface = \"grass\"\nimpedance_model = \"attenborough\"\n",
+                  "ground.impedance_model: expected \"delany_bazley\" (the default) or \"miki\", found "
+                  "\"attenborough\"");
+  EXPECT_REJECTED(kSmall + "[ground]\ntype = \"rigid\"\nimpedance_model = \"miki\"\n",
+                  "ground.impedance_model: expected type = \"impedance\" beside it, found type = \"rigid\"");
+  EXPECT_REJECTED(kSmall + "[ground]\nimpedance_model = \"miki\"\n",
+                  "ground.impedance_model: expected type = \"impedance\" beside it, found type = \"none\"");
+  EXPECT_REJECTED(kSmall + "[ground]\nsurface = \"grass\"\nimpedance_model = 1\n", "ground.impedance_model");
+}
+
 TEST(ConfigReader, RejectsObserversBelowTheGroundAndUnknownGrounds) {
   EXPECT_REJECTED(kSmall + "[ground]\ntype = \"rigid\"\nheight = 1.0\n",
                   "observer 1: expected an observer on or above the ground plane Z = 0.3048 m, found Z = 0 m");

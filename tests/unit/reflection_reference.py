@@ -1,7 +1,10 @@
 """Reference values for tests/unit/reflection_test.cpp: the Delany-Bazley
 admittance and the Chien-Soroka spherical-wave reflection coefficient,
-evaluated independently of HERON with scipy.special.wofz (the Faddeeva
-function; Debian python3-scipy), for a few (f, sigma, R2, cos theta).
+evaluated apart from HERON with scipy.special.wofz (the Faddeeva
+function; Debian python3-scipy), for a few (f, sigma, R2, cos theta). The
+formulas are transcribed from the same source as HERON's, so only the
+Faddeeva function is independent here; the phase of Q is checked against the
+exact field in tests/physics/impedance_ground_exact_test.cpp.
 
     /usr/bin/python3 tests/unit/reflection_reference.py
 

@@ -1,6 +1,10 @@
-// Delany-Bazley and Chien-Soroka against an independent evaluation
-// (tests/unit/reflection_reference.py: scipy.special.wofz for the Faddeeva
-// function), and the rigid limit.
+// Delany-Bazley and Chien-Soroka against a second evaluation of the same
+// formulas (tests/unit/reflection_reference.py: scipy.special.wofz for the
+// Faddeeva function, the one independent part; a transcription cannot find
+// an error of the formula itself, such as its phase, which
+// tests/physics/impedance_ground_exact_test.cpp checks against the exact
+// field), the rigid limit, and Miki's impedance: the formula worked by hand,
+// passivity, and its causal phase.
 
 #include <gtest/gtest.h>
 
@@ -47,6 +51,59 @@ TEST(Reflection, AHardGroundReflectsLikeARigidOne) {
   const std::complex<double> q = SphericalReflectionCoefficient(2.0 * kPi * 58.0 / 340.0, 300.0, 0.3, beta);
   EXPECT_LT(std::abs(20.0 * std::log10(std::abs(q))), 0.01) << "|Q| within 0.01 dB of 1, found " << q;
   EXPECT_LT(std::abs(std::arg(q)), 0.01) << "phase of Q near 0, found " << q;
+}
+
+// Miki's Z / (rho0 c) = 1 + 5.50 X^-0.632 + i 8.43 X^-0.632 (e^{-i omega t}),
+// written out by hand at four X = f / sigma (Hz per kPa s/m^2), the powers
+// as decimal exponents: 1^-0.632 = 1; 0.01^-0.632 = 10^1.264 = 18.36538;
+// 100^-0.632 = 10^-1.264 = 0.05445027; (1e-4)^-0.632 = 10^2.528 = 337.2873.
+TEST(Reflection, MikiImpedanceMatchesTheFormulaWorkedByHand) {
+  struct Row {
+    double f, sigma;
+    std::complex<double> z;
+  };
+  const Row rows[] = {
+      {200.0, 200.0, {6.50, 8.43}},                              // X = 1
+      {2.0, 200.0, {1.0 + 5.50 * 18.36538, 8.43 * 18.36538}},    // X = 0.01: 102.0096 + 154.8202 i
+      {2000.0, 20.0, {1.0 + 5.50 * 0.05445027, 8.43 * 0.05445027}},  // X = 100: 1.299476 + 0.459016 i
+      {2.0, 2.0e4, {1.0 + 5.50 * 337.2873, 8.43 * 337.2873}},    // X = 1e-4 (a rotor harmonic over asphalt)
+  };
+  for (const Row& r : rows) {
+    const std::complex<double> z = 1.0 / MikiAdmittance(r.f, r.sigma);
+    // 1e-6: the powers above are written to 7 significant figures.
+    EXPECT_LT(std::abs(z - r.z) / std::abs(r.z), 1e-6)
+        << r.f << " Hz, sigma " << r.sigma << ": expected Z / rho0 c = " << r.z << ", found " << z;
+  }
+}
+
+TEST(Reflection, BothImpedanceModelsArePassiveAtEveryFrequency) {
+  // Re Z > 0 (and so Re beta > 0): the ground absorbs, never gives, energy;
+  // Im Z > 0 is the e^{-i omega t} sign of a porous ground's stiffness-like
+  // reactance. X = f / sigma over 1e-6..1e4, far beyond both fitted ranges.
+  for (double x = 1e-6; x <= 1e4; x *= 1.5) {
+    for (const ImpedanceModel model : {ImpedanceModel::kDelanyBazley, ImpedanceModel::kMiki}) {
+      const std::complex<double> beta = GroundAdmittance(model, 100.0 * x, 100.0);
+      const std::complex<double> z = 1.0 / beta;
+      EXPECT_GT(z.real(), 0.0) << ImpedanceModelKey(model) << ", X = " << x;
+      EXPECT_GT(z.imag(), 0.0) << ImpedanceModelKey(model) << ", X = " << x;
+      EXPECT_GT(beta.real(), 0.0) << ImpedanceModelKey(model) << ", X = " << x;
+    }
+  }
+  EXPECT_EQ(GroundAdmittance(ImpedanceModel::kDelanyBazley, 58.0, 200.0), DelanyBazleyAdmittance(58.0, 200.0));
+  EXPECT_EQ(GroundAdmittance(ImpedanceModel::kMiki, 58.0, 200.0), MikiAdmittance(58.0, 200.0));
+}
+
+TEST(Reflection, MikiImpedanceIsACausalPowerLawInTheCodesTimeConvention) {
+  // Z - 1 = A (-i omega)^-0.632 with A > 0 is analytic and of positive real
+  // part for Re(-i omega) > 0, the impedance of a causal passive ground in
+  // e^{-i omega t}: its argument is 0.632 pi / 2 = 0.99274 at every
+  // frequency. Miki's 8.43 / 5.50 gives atan 0.99271; tolerance 1e-3 rad,
+  // what rounding the two coefficients to three figures allows (7e-4). A
+  // conjugated Miki impedance (the e^{+j omega t} form) would give -0.99.
+  for (double x = 1e-4; x <= 1e3; x *= 10.0) {
+    const std::complex<double> excess = 1.0 / MikiAdmittance(x * 100.0, 100.0) - 1.0;
+    EXPECT_NEAR(std::arg(excess), 0.632 * kPi / 2.0, 1e-3) << "X = " << x;
+  }
 }
 
 }  // namespace

@@ -19,12 +19,22 @@ struct Air {
   double pressure_kpa = 101.325;         // kPa
 };
 
+// The empirical model that gives an impedance ground's admittance from its
+// flow resistivity ([ground] impedance_model; heron/acoustics/reflection.hpp).
+enum class ImpedanceModel { kDelanyBazley, kMiki };
+
+// The model's name in a case file ("delany_bazley", "miki") and as the
+// outputs describe it ("Delany-Bazley", "Miki").
+std::string_view ImpedanceModelKey(ImpedanceModel model);
+std::string_view ImpedanceModelName(ImpedanceModel model);
+
 // A ground plane Z = height (fixed axes) that reflects the sound: rigid
 // (reflection coefficient 1) or, with a flow resistivity, an impedance
-// ground (Delany-Bazley, Chien-Soroka: heron/acoustics/reflection.hpp).
+// ground (Delany-Bazley or Miki, Chien-Soroka: heron/acoustics/reflection.hpp).
 struct Ground {
   double height = 0.0;                   // m
   double flow_resistivity_kpa_s_m2 = 0;  // 0: rigid
+  ImpedanceModel impedance_model = ImpedanceModel::kDelanyBazley;
   bool rigid() const { return flow_resistivity_kpa_s_m2 == 0; }
 };
 

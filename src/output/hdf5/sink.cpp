@@ -465,6 +465,9 @@ Hdf5Sink::Hdf5Sink(const std::string& path, const Case& rotor_case, const ModelO
       s.DoubleAttribute(s.file, "ground_height_m", {g.height});
       if (!g.rigid()) s.DoubleAttribute(s.file, "ground_flow_resistivity_kpa_s_m2", {g.flow_resistivity_kpa_s_m2});
       if (!rotor_case.ground_surface.empty()) s.StringAttribute(s.file, "ground_surface", rotor_case.ground_surface);
+      // Only when not the default, so that a default case's file is unchanged.
+      if (!g.rigid() && g.impedance_model != ImpedanceModel::kDelanyBazley)
+        s.StringAttribute(s.file, "ground_impedance_model", std::string(ImpedanceModelKey(g.impedance_model)));
     }
   }
 }
