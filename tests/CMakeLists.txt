@@ -53,6 +53,7 @@ set(HERON_PHYSICS_TESTS
   physics/simd_levels_test.cpp
   physics/absorption_test.cpp
   physics/ground_test.cpp
+  physics/impedance_ground_exact_test.cpp
   physics/thickness_test.cpp
   physics/flyover_test.cpp
   physics/flyover_direct_test.cpp
