@@ -111,6 +111,7 @@ add_library(heron_core STATIC
   src/base/test_hold.cpp
   # levels
   src/levels/levels.cpp
+  src/levels/ripple.cpp
   src/source/level_floor.cpp
   # propagation
   src/acoustics/propagation.cpp

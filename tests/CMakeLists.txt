@@ -37,6 +37,7 @@ set(HERON_UNIT_TESTS
   unit/propagation_test.cpp
   unit/reflection_test.cpp
   unit/exposure_test.cpp
+  unit/ripple_test.cpp
   unit/flyover_sound_test.cpp
 )
 # Physics checks against analytic results and published data (an explicit

@@ -29,6 +29,7 @@
 #include "heron/base/clock.hpp"
 #include "heron/base/error.hpp"
 #include "heron/levels/mean_square.hpp"
+#include "heron/levels/ripple.hpp"
 #include "heron/source/kinematics.hpp"
 #include "heron/base/units.hpp"
 #include "base/parallel_for.hpp"
@@ -37,23 +38,50 @@ namespace heron {
 namespace {
 
 // Takes the levels stage's totals (independent sources by energy, each
-// harmonic A-weighted at its own received frequency) as mean squares.
+// harmonic A-weighted at its own received frequency) as mean squares, and
+// the peaks of the time-weighted responses to their ripple within a blade
+// passage (heron/levels/ripple.hpp): each independent source's, summed. The
+// sum is what sources at unrelated frequencies reach when their peaks meet;
+// for one source it is its own. The sources' cross terms, like their energy
+// sum, leave out beats between them.
 class MeanSquareCollector final : public Sink {
  public:
-  MeanSquareCollector(std::vector<double>& a, std::vector<double>& z, HarmonicCapture* capture = nullptr)
-      : a_(a), z_(z), capture_(capture) {}
+  struct Out {
+    std::vector<double>& a;
+    std::vector<double>& z;
+    std::vector<double>& ripple_f;
+    std::vector<double>& ripple_s;
+  };
+  explicit MeanSquareCollector(Out out, HarmonicCapture* capture = nullptr) : out_(out), capture_(capture) {}
   void WriteBlock(const BlockView& block) override {
     if (capture_ != nullptr) capture_->Take(block);
-    for (std::size_t j = 0; j < block.positions.size(); ++j) {
-      a_[block.first + j] = MeanSquareFromLevel(block.levels.total_dba_db[j]);
-      z_[block.first + j] = MeanSquareFromLevel(block.levels.total_oaspl_db[j]);
-    }
+    const std::size_t J = block.positions.size(), R = block.spectra.rotors.size();
+    const std::vector<SourceLevels>& levels = block.levels.sources;
+    ParallelFor(J, 256, [&](const IndexRange& r) {
+      RippleScratch scratch;
+      for (std::size_t j = r.begin(); j != r.end(); ++j) {
+        out_.a[block.first + j] = MeanSquareFromLevel(block.levels.total_dba_db[j]);
+        out_.z[block.first + j] = MeanSquareFromLevel(block.levels.total_oaspl_db[j]);
+        RipplePeak sum;
+        for (std::size_t s = 0; s < levels.size(); ++s) {
+          if (!levels[s].independent) continue;
+          const RotorSpectra& spectra = s < R ? block.spectra.rotors[s] : block.spectra.groups[s - R];
+          const std::size_t K = static_cast<std::size_t>(spectra.num_harmonics), first = j * K;
+          const RipplePeak p = RipplePeaks(std::span(spectra.p_cos_pa.data() + first, K),
+                                           std::span(spectra.p_sin_pa.data() + first, K),
+                                           std::span(spectra.frequency_hz.data() + first, K), scratch);
+          sum.fast += p.fast;
+          sum.slow += p.slow;
+        }
+        out_.ripple_f[block.first + j] = sum.fast;
+        out_.ripple_s[block.first + j] = sum.slow;
+      }
+    });
   }
   void Finish(const ConvergenceSummary&) override {}
 
  private:
-  std::vector<double>& a_;
-  std::vector<double>& z_;
+  Out out_;
   HarmonicCapture* capture_ = nullptr;
 };
 
@@ -88,6 +116,7 @@ struct LegPlan {
   std::vector<double> t_first, t_last;  // per observer: the window of arrivals from the leg, s
   ObserverSet points;              // the hub-relative points, leg-case axes
   std::vector<double> ms_a, ms_z;  // their mean squares, Pa^2
+  std::vector<double> ripple_f, ripple_s;  // the peaks of their ripple's F and S responses, Pa^2
   std::optional<HarmonicCapture> capture;  // the harmonics of the points histories read
 
   // The evaluator's observer at P + xi moves with the hub at constant offset
@@ -257,7 +286,7 @@ void WriteHistories(const Case& rc, const std::vector<LegPlan>& plans,
         const std::size_t i = plan.Index(j, n);
         const Overlap o = StepOverlap(plan, j, n);
         HistoryStep step;
-        step.sample = {o.end, o.length, plan.ms_a[i], plan.ms_z[i]};
+        step.sample = {o.end, o.length, plan.ms_a[i], plan.ms_z[i], plan.ripple_f[i], plan.ripple_s[i]};
         step.t_s = plan.ReceptionTime(n);
         step.hub = EmittingHub(*plan.leg, positions[j], step.t_s, rc.c0);
         plan.capture->Fill(i, step);
@@ -365,12 +394,15 @@ void RunFlyover(const Case& rc, const RunOptions& options, std::span<ExposureSin
       const std::size_t P = plan.points.size();
       plan.ms_a.assign(P, 0.0);
       plan.ms_z.assign(P, 0.0);
+      plan.ripple_f.assign(P, 0.0);
+      plan.ripple_s.assign(P, 0.0);
       fs.hub_relative_points += P;
       if (!history_observers.empty()) plan.capture.emplace(HistoryPoints(plan, history_observers));
       if (P > 0) {
         Case lc = LegCase(rc, legs[l]);
         lc.observer_sets.push_back(plan.points);
-        MeanSquareCollector collector(plan.ms_a, plan.ms_z, plan.capture ? &*plan.capture : nullptr);
+        MeanSquareCollector collector({plan.ms_a, plan.ms_z, plan.ripple_f, plan.ripple_s},
+                                      plan.capture ? &*plan.capture : nullptr);
         Sink* collect[] = {&collector};
         Summary s;
         RunControl leg_control;
@@ -408,7 +440,7 @@ void RunFlyover(const Case& rc, const RunOptions& options, std::span<ExposureSin
             // Step n holds its mean square over [t_n - dt/2, t_n + dt/2),
             // cut to the window of arrivals from the leg.
             const Overlap o = StepOverlap(plan, j, n);
-            history.push_back({o.end, o.length, plan.ms_a[i], plan.ms_z[i]});
+            history.push_back({o.end, o.length, plan.ms_a[i], plan.ms_z[i], plan.ripple_f[i], plan.ripple_s[i]});
           }
         }
         exposures[j] = ComputeExposure(history, scratch);

@@ -108,8 +108,8 @@ void TimeWeightedLevels(const ObserverHistory& history, std::vector<double>& las
   TimeWeightedMeanSquares y;
   for (const HistoryStep& step : history.steps) {
     y.Step(step.sample);
-    las_db.push_back(LevelFromMeanSquare(y.slow));
-    laf_db.push_back(LevelFromMeanSquare(y.fast));
+    las_db.push_back(LevelFromMeanSquare(y.SlowPeak()));
+    laf_db.push_back(LevelFromMeanSquare(y.FastPeak()));
   }
 }
 

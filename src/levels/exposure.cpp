@@ -18,12 +18,14 @@ Exposure ComputeExposure(std::span<const ExposureSample> history, std::vector<do
     energy_a += h.ms_a * h.dt;
     energy_z += h.ms_z * h.dt;
     y.Step(h);
-    s_history[n] = y.slow;
-    if (y.slow > max_s) {
-      max_s = y.slow;
+    // The meter's reading: the held mean squares' average and the envelope
+    // of the ripple's response (heron/levels/ripple.hpp).
+    s_history[n] = y.SlowPeak();
+    if (y.SlowPeak() > max_s) {
+      max_s = y.SlowPeak();
       e.t_lasmax_s = h.t_end;
     }
-    if (y.fast > max_f) max_f = y.fast;
+    if (y.FastPeak() > max_f) max_f = y.FastPeak();
   }
   // SEL = 10 lg( int p^2 dt / (p0^2 1 s) ).
   e.sel_a_db = LevelFromMeanSquare(energy_a);
@@ -33,11 +35,13 @@ Exposure ComputeExposure(std::span<const ExposureSample> history, std::vector<do
   // Within a step y_S moves monotonically from y_{n-1} toward the held mean
   // square m: y(s) = m + (y_{n-1} - m) e^{-s/tau}, so its maximum is at a
   // step's end and the part of a step within 10 dB ends or starts where
-  // y(s) = y_max / 10, s = tau ln((y_{n-1} - m) / (y_max / 10 - m)).
+  // y(s) = y_max / 10, s = tau ln((y_{n-1} - m) / (y_max / 10 - m)). The
+  // ripple's envelope is weighted with the same tau, so the reading (their
+  // sum) has that form with m the held mean square plus the ripple's peak.
   const double threshold = 0.1 * max_s;
   double previous = 0.0;
   for (std::size_t n = 0; n < history.size() && max_s > 0.0; ++n) {
-    const double y = s_history[n], m = history[n].ms_a, dt = history[n].dt;
+    const double y = s_history[n], m = history[n].ms_a + history[n].ripple_s, dt = history[n].dt;
     const bool start_in = previous >= threshold, end_in = y >= threshold;
     if (start_in && end_in) {
       e.duration_10db_s += dt;

@@ -10,10 +10,10 @@ from switching the field on and off, which no quasi-steady method has, and
 the abrupt path's exposure kept. (flyover_direct_test.cpp compares more
 observers, a turning path and a grid with stored reference numbers.)
 
-Tolerances: SEL_A, SEL_Z 0.1 dB; LASmax 0.2 dB; LAFmax 1 dB and not above the
-reference (a quasi-steady envelope misses the beating of harmonics within
-one period that an F meter catches: measured 0.57-0.70 dB low away from the
-ends).
+Tolerances: SEL_A, SEL_Z 0.1 dB; LASmax 0.2 dB; LAFmax 0.3 dB (the ripple of
+p_A^2 within a blade passage that an F meter follows is added from each
+step's harmonics: within 0.03 dB at these observers, 0.57-0.70 dB low
+without it; tests/physics/README.md).
 
 usage: flyover_direct_compare.py HERON HERON_DIRECT_FLYOVER SOURCE_DIR
 """
@@ -40,12 +40,9 @@ for m, r in zip(mine, ref):
     d = {k: float(m[k]) - float(r[k]) for k in ("sel_a_db", "sel_z_db", "lasmax_db", "lafmax_db")}
     print("observer (%s, %s): SEL_A %+.3f, SEL_Z %+.3f, LASmax %+.3f, LAFmax %+.3f dB (quasi-steady - direct)"
           % (m["x_m"], m["y_m"], d["sel_a_db"], d["sel_z_db"], d["lasmax_db"], d["lafmax_db"]))
-    for key, tolerance in (("sel_a_db", 0.1), ("sel_z_db", 0.1), ("lasmax_db", 0.2)):
+    for key, tolerance in (("sel_a_db", 0.1), ("sel_z_db", 0.1), ("lasmax_db", 0.2), ("lafmax_db", 0.3)):
         checks += 1
         if abs(d[key]) > tolerance:
             print("  FAIL: %s differs by more than %g dB" % (key, tolerance)); failures += 1
-    checks += 1
-    if abs(d["lafmax_db"]) > 1.0 or d["lafmax_db"] > 0.05:
-        print("  FAIL: LAFmax should be within 1 dB and not above the direct F meter"); failures += 1
 print("%d passed, %d failed" % (checks - failures, failures))
 sys.exit(1 if failures or len(mine) != len(observers) else 0)

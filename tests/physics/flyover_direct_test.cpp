@@ -98,12 +98,19 @@ std::vector<Vec3> Positions(const std::vector<Row>& rows) {
 
 // Tolerances (tests/physics/README.md): SEL is an energy sum, which the
 // quasi-steady method gets to second order in the slowness of the passage;
-// LASmax (a 1 s average) nearly so; LAFmax (0.125 s) also sees the beating
-// of the harmonics within one rotor period, which an energy sum of
-// harmonics cannot: the 1 dB.
-constexpr double kSelDb = 0.1, kLasmaxDb = 0.2, kLafmaxDb = 1.0;
+// LASmax (a 1 s average) nearly so. LAFmax (0.125 s) also follows the ripple
+// of p_A^2 within a blade passage (14.5 Hz), which the exposure adds from
+// each step's harmonics and their phases (heron/levels/ripple.hpp): 0.3 dB
+// where the passage sets the maximum (measured within 0.03 dB; without the
+// ripple 0.57-0.71 dB low). Where the path's end sets it (the loudest step
+// is the first, cut abruptly, while the reference fades in over 2 s) the
+// two methods differ by construction: 1 dB there.
+constexpr double kSelDb = 0.1, kLasmaxDb = 0.2, kLafmaxDb = 0.3, kLafmaxAtAnEndDb = 1.0;
 
-void CompareEvery(const std::vector<Row>& ref, const Keep& heron, const char* what) {
+// Whether observer j's LAFmax is set by the path's end (named per test).
+using NearEnd = std::vector<bool>;
+
+void CompareEvery(const std::vector<Row>& ref, const Keep& heron, const char* what, const NearEnd& near_end) {
   ASSERT_EQ(heron.exposures.size(), ref.size());
   for (std::size_t j = 0; j < ref.size(); ++j) {
     const Exposure& q = heron.exposures[j];
@@ -116,7 +123,11 @@ void CompareEvery(const std::vector<Row>& ref, const Keep& heron, const char* wh
     EXPECT_NEAR(q.sel_a_db, d.sel_a_db, kSelDb) << at << ": SEL_A, the A-weighted harmonics' energy";
     EXPECT_NEAR(q.sel_z_db, d.sel_z_db, kSelDb) << at << ": SEL_Z, harmonics 1..10";
     EXPECT_NEAR(q.lasmax_db, d.lasmax_db, kLasmaxDb) << at << ": LASmax";
-    EXPECT_NEAR(q.lafmax_db, d.lafmax_db, kLafmaxDb) << at << ": LAFmax (beating within a period allowed for)";
+    if (near_end[j]) {
+      EXPECT_NEAR(q.lafmax_db, d.lafmax_db, kLafmaxAtAnEndDb) << at << ": LAFmax, set by the path's start";
+    } else {
+      EXPECT_NEAR(q.lafmax_db, d.lafmax_db, kLafmaxDb) << at << ": LAFmax with the ripple within a blade passage";
+    }
   }
 }
 
@@ -126,7 +137,9 @@ const std::vector<Vec3> kStraight = {{-300.0, 0.0, 60.96}, {300.0, 0.0, 60.96}};
 TEST(FlyoverAgainstDirect, StraightPassUnderBesideAndNearTheEnds) {
   const std::vector<Row> ref = ReadReference("direct-straight.csv");
   ASSERT_EQ(ref.size(), 5u);
-  CompareEvery(ref, Fly(kStraight, Positions(ref)), "straight");
+  // (-250, -80), 50 m from the start, hears the approaching rotor loudest
+  // in the first step (L_A falls from there on).
+  CompareEvery(ref, Fly(kStraight, Positions(ref)), "straight", {false, false, false, true, false});
 }
 
 // A 90 degree left turn at (0, 0): +X for 400 m, then +Y for 400 m.
@@ -159,7 +172,7 @@ TEST(FlyoverAgainstDirect, TurningPathBothSidesOfBothLegs) {
     EXPECT_NEAR(q.sel_z_db, d.sel_z_db, kSelDb) << at << ": SEL_Z";
     EXPECT_NEAR(q.lasmax_db, d.lasmax_db, kLasmaxDb) << at << ": LASmax";
     EXPECT_NEAR(q.sel_a_db, h.sel_a_db, kSelDb) << at << ": SEL_A of the harmonics";
-    EXPECT_NEAR(q.lafmax_db, h.lafmax_db, kLafmaxDb) << at << ": LAFmax of the harmonics";
+    EXPECT_NEAR(q.lafmax_db, h.lafmax_db, kLafmaxDb) << at << ": LAFmax of the harmonics, with their ripple";
   }
   // Inside the turn, 150 m from leg 2: the F maximum is the passage's.
   EXPECT_EQ(ref[3].x[0], -150.0);
@@ -183,7 +196,7 @@ TEST(FlyoverAgainstDirect, HubRelativeMapSelOnTheCheckGrid) {
   ASSERT_EQ(summary.mapped_legs, 1u) << "the grid under a leg along +X is served by one hub-relative map";
   ASSERT_EQ(heron.exposures.size(), grid.size());
   ASSERT_GE(ref.size(), 9u);
-  double worst_a = 0.0, worst_z = 0.0;
+  double worst_a = 0.0, worst_z = 0.0, worst_f = 0.0;
   for (const Row& r : ref) {
     // Row-major (y, x) grid index of the reference point.
     const long i = std::lround(r.x[0] / 50.0) + 5, k = std::lround(r.x[1] / 50.0) + 4;
@@ -194,11 +207,20 @@ TEST(FlyoverAgainstDirect, HubRelativeMapSelOnTheCheckGrid) {
     const double dz = heron.exposures[j].sel_z_db - r.e.sel_z_db;
     worst_a = std::max(worst_a, std::abs(da));
     worst_z = std::max(worst_z, std::abs(dz));
+    const double df = heron.exposures[j].lafmax_db - r.e.lafmax_db;
+    std::printf("check grid (%g, %g): LASmax %+.3f LAFmax %+.3f dB\n", r.x[0], r.x[1],
+                heron.exposures[j].lasmax_db - r.e.lasmax_db, df);
+    // Away from the ends (x = -+250 is 50 m from them): the passage sets LAFmax.
+    if (std::abs(r.x[0]) < 200.0) {
+      worst_f = std::max(worst_f, std::abs(df));
+      EXPECT_NEAR(df, 0.0, kLafmaxDb) << "LAFmax at (" << r.x[0] << ", " << r.x[1] << ")";
+    }
     EXPECT_NEAR(da, 0.0, kSelDb) << "SEL_A at (" << r.x[0] << ", " << r.x[1] << ")";
     EXPECT_NEAR(dz, 0.0, kSelDb) << "SEL_Z at (" << r.x[0] << ", " << r.x[1] << ")";
   }
-  std::printf("check grid, %zu points against the direct reference: largest |SEL_A| difference %.3f dB, |SEL_Z| %.3f dB\n",
-              ref.size(), worst_a, worst_z);
+  std::printf("check grid, %zu points against the direct reference: largest |SEL_A| difference %.3f dB, |SEL_Z| %.3f dB, "
+              "|LAFmax| away from the ends %.3f dB\n",
+              ref.size(), worst_a, worst_z, worst_f);
   // Every point: the map is what each observer evaluated alone gets.
   FlyoverOptions per_observer;
   per_observer.per_observer = true;
@@ -209,6 +231,7 @@ TEST(FlyoverAgainstDirect, HubRelativeMapSelOnTheCheckGrid) {
   for (std::size_t j = 0; j < alone.exposures.size(); ++j) {
     EXPECT_NEAR(heron.exposures[j].sel_a_db, alone.exposures[j].sel_a_db, 1e-9) << "grid point " << j;
     EXPECT_NEAR(heron.exposures[j].sel_z_db, alone.exposures[j].sel_z_db, 1e-9) << "grid point " << j;
+    EXPECT_NEAR(heron.exposures[j].lafmax_db, alone.exposures[j].lafmax_db, 1e-9) << "grid point " << j;
   }
 }
 

@@ -20,6 +20,11 @@ struct ExposureSample {
   double dt = 0.0;       // s, > 0
   double ms_a = 0.0;     // A-weighted mean square, Pa^2
   double ms_z = 0.0;     // unweighted mean square, Pa^2
+  // The peaks of the steady F and S responses to the ripple of p_A^2(t)
+  // within a blade passage about ms_a (heron/levels/ripple.hpp), Pa^2, >= 0;
+  // 0: a held mean square with no ripple.
+  double ripple_f = 0.0;
+  double ripple_s = 0.0;
 };
 
 struct Exposure {
@@ -37,14 +42,26 @@ struct Exposure {
 inline double TimeWeightingStep(double y_previous, double ms, double a) { return a * y_previous + (1.0 - a) * ms; }
 
 // The slow (S) and fast (F) A-weighted exponential averages, y_S and y_F
-// (Pa^2), run together step by step from 0 before the first step.
+// (Pa^2), run together step by step from 0 before the first step: the
+// averages of the held mean squares, and the envelopes of the ripple's
+// responses (its steady peak per step, weighted in the same way, so that a
+// ripple switched on builds up with the average). The meter's reading at a
+// step's end is at most the average plus the envelope, and reaches it
+// within the step when the step holds several blade passages.
 struct TimeWeightedMeanSquares {
   double slow = 0.0;
   double fast = 0.0;
+  double slow_ripple = 0.0;
+  double fast_ripple = 0.0;
   void Step(const ExposureSample& h) {
-    slow = TimeWeightingStep(slow, h.ms_a, std::exp(-h.dt / kTauSlow));
-    fast = TimeWeightingStep(fast, h.ms_a, std::exp(-h.dt / kTauFast));
+    const double a_s = std::exp(-h.dt / kTauSlow), a_f = std::exp(-h.dt / kTauFast);
+    slow = TimeWeightingStep(slow, h.ms_a, a_s);
+    fast = TimeWeightingStep(fast, h.ms_a, a_f);
+    slow_ripple = TimeWeightingStep(slow_ripple, h.ripple_s, a_s);
+    fast_ripple = TimeWeightingStep(fast_ripple, h.ripple_f, a_f);
   }
+  double FastPeak() const { return fast + fast_ripple; }  // L_AF's peak in the step, Pa^2
+  double SlowPeak() const { return slow + slow_ripple; }
 };
 
 // The metrics of a history, in time order (steps may have different dt; y
