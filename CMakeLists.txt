@@ -114,6 +114,7 @@ add_library(heron_core STATIC
   src/acoustics/reflection.cpp
   # levels: levels and exposure metrics
   src/levels/levels.cpp
+  src/levels/ripple.cpp
   src/levels/exposure.cpp
   # output: the sinks (HDF5, CSV, the 1969 report)
   src/output/model_scope.cpp
