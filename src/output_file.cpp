@@ -2,7 +2,8 @@
 //
 // The table of live temporary files is a fixed array of slots whose state is
 // a lock-free atomic int, so that the signal handler may walk it (it calls
-// only atomic operations, unlink, write and _exit, all async-signal-safe).
+// only atomic operations, unlink, rmdir, access, nanosleep, write and _exit,
+// all async-signal-safe).
 // A slot's path pointer is written before the slot is published as live and
 // stays valid until the owner has taken the slot back; the owner can take it
 // back only while no handler is using it (the handler claims a slot before
@@ -15,6 +16,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -35,6 +37,9 @@ struct Slot {
   // A scratch directory (ScratchDirectory) rather than a file: the handler
   // unlinks <path>/<i><suffix> for i < files, then removes the directory.
   bool directory = false;
+  // The process that made the directory: only its handler removes it
+  // (see CleanupAndExit).
+  bool owner = false;
   unsigned long files = 0;
   const char* suffix = nullptr;
 };
@@ -53,12 +58,14 @@ std::atomic<unsigned long> g_sequence{0};  // the <n> of <target>.tmp.<pid>.<n>
   for (;;) ::pause();
 }
 
-int Register(const char* path, bool directory = false, unsigned long files = 0, const char* suffix = nullptr) {
+int Register(const char* path, bool directory = false, bool owner = false, unsigned long files = 0,
+             const char* suffix = nullptr) {
   for (int i = 0; i < kSlots; ++i) {
     int expected = kFree;
     if (g_slots[i].state.compare_exchange_strong(expected, kClaimed)) {
       g_slots[i].path = path;
       g_slots[i].directory = directory;
+      g_slots[i].owner = owner;
       g_slots[i].files = files;
       g_slots[i].suffix = suffix;
       g_slots[i].state.store(kLive);
@@ -123,13 +130,59 @@ bool NumberedPath(char* out, std::size_t size, const char* directory, unsigned l
   return true;
 }
 
+// How long a handler waits for the other processes sharing a scratch
+// directory (MPI ranks) to clean up: in steps of kNapNs, at most 2 s.
+constexpr long kNapNs = 2'000'000;
+constexpr int kNaps = 1000;
+
+void Nap() {
+  struct timespec t {0, kNapNs};
+  ::nanosleep(&t, nullptr);
+}
+
+// Unlinks <path>/<i><suffix> for i < files; the number removed.
+int UnlinkNumbered(const Slot& slot) {
+  int removed = 0;
+  char path[4096];
+  for (unsigned long i = 0; i < slot.files; ++i) {
+    if (NumberedPath(path, sizeof path, slot.path, i, slot.suffix) && ::unlink(path) == 0) ++removed;
+  }
+  return removed;
+}
+
+// A scratch directory is shared by every MPI rank, each with its own
+// temporary files in it, and a job launcher (mpirun) sends SIGTERM to every
+// rank and then SIGKILL to every rank as soon as the first one has exited.
+// So no handler may end its process while another rank may still have files
+// to remove: the owner (rank 0) removes the directory once it is empty,
+// waiting for the other ranks' handlers to remove their files, and the other
+// ranks wait until the owner has removed it (the owner's own files, a
+// sweep's merged output among them, are gone by then). Each wait is bounded
+// (kNaps): a process that never runs its handler delays the others, it
+// cannot keep them.
+int RemoveDirectory(const Slot& slot) {
+  int removed = UnlinkNumbered(slot);
+  if (slot.owner) {
+    for (int k = 0;; ++k) {
+      if (::rmdir(slot.path) == 0) return removed + 1;
+      if ((errno != ENOTEMPTY && errno != EEXIST) || k == kNaps) return removed;
+      Nap();
+      removed += UnlinkNumbered(slot);  // a case a rank committed meanwhile
+    }
+  }
+  for (int k = 0; k < kNaps; ++k) {
+    if (::access(slot.path, F_OK) != 0 && errno == ENOENT) return removed;
+    Nap();
+  }
+  if (::rmdir(slot.path) == 0) ++removed;  // the owner never did
+  return removed;
+}
+
 extern "C" void CleanupAndExit(int sig) {
   g_exiting.store(1);
   int removed = 0;
   // Files first (a scratch directory's temporary files among them), then
-  // the scratch directories: their numbered files, then the directory,
-  // which rmdir removes only once it is empty (under MPI every rank's
-  // handler tries; the last to finish succeeds).
+  // the scratch directories (RemoveDirectory).
   for (const bool directories : {false, true}) {
     for (Slot& slot : g_slots) {
       if (slot.state.load() != kLive || slot.directory != directories) continue;
@@ -139,11 +192,7 @@ extern "C" void CleanupAndExit(int sig) {
         if (::unlink(slot.path) == 0) ++removed;
         continue;
       }
-      char path[4096];
-      for (unsigned long i = 0; i < slot.files; ++i) {
-        if (NumberedPath(path, sizeof path, slot.path, i, slot.suffix) && ::unlink(path) == 0) ++removed;
-      }
-      if (::rmdir(slot.path) == 0) ++removed;
+      removed += RemoveDirectory(slot);
     }
   }
   // "heron: interrupted by signal NN; removed N temporary output file(s) or
@@ -239,7 +288,7 @@ ScratchDirectory::ScratchDirectory(std::string target, std::string path, std::si
                                    bool create)
     : path_(std::move(path)), suffix_(std::move(suffix)), files_(files), owner_(create) {
   // Registered before it exists, as for AtomicOutputFile.
-  slot_ = Register(path_.c_str(), true, files_, suffix_.c_str());
+  slot_ = Register(path_.c_str(), true, create, files_, suffix_.c_str());
   if (slot_ < 0) {
     throw std::runtime_error("cannot write " + target + ": too many output files open at once");
   }

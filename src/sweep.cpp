@@ -246,6 +246,11 @@ int RunSweep(const SweepRequest& request) {
   // by the signal handler on SIGINT/SIGTERM/SIGHUP (on every rank that
   // registered it), so an interrupted sweep leaves nothing beside OUT.h5.
   std::unique_ptr<ScratchDirectory> scratch;
+  // Every rank lists the directory in its signal-cleanup table before rank 0
+  // makes it, and leaves the table only after rank 0 has removed it: a
+  // rank's signal handler waits for rank 0's while the directory is there
+  // (src/output_file.cpp, RemoveDirectory), so that no rank ends (and the
+  // launcher kills the others) while rank 0 still has files to remove.
   Failure failure = CaptureFailure([&] {
     cases = ReadSweepList(args.list_path);
     if (rank == 0) {
@@ -253,13 +258,9 @@ int RunSweep(const SweepRequest& request) {
       work = ((dir.empty() ? fs::path(".") : dir) /
               (fs::path(args.hdf5_path).filename().string() + ".sweep." + std::to_string(::getpid())))
                  .string();
-      scratch = std::make_unique<ScratchDirectory>(args.hdf5_path, work, cases.size(), ".h5", true);
     }
   });
-  if (const Failure f = agree(failure); f.code != 0) {
-    scratch.reset();
-    return fail(f);
-  }
+  if (const Failure f = agree(failure); f.code != 0) return fail(f);
 #ifdef HERON_WITH_MPI
   int length = static_cast<int>(work.size());
   MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -273,11 +274,25 @@ int RunSweep(const SweepRequest& request) {
     return fail(f);
   }
 #endif
+  failure = CaptureFailure([&] {
+    if (rank == 0) scratch = std::make_unique<ScratchDirectory>(args.hdf5_path, work, cases.size(), ".h5", true);
+  });
+  if (const Failure f = agree(failure); f.code != 0) {
+    scratch.reset();
+    return fail(f);
+  }
   std::vector<std::string> files;
   for (std::size_t i = 0; i < cases.size(); ++i) files.push_back(scratch->File(i));
   // Rank 0 owns the directory: resetting it removes the files and the
-  // directory there; elsewhere it only leaves the signal-cleanup table.
-  auto cleanup = [&] { scratch.reset(); };
+  // directory there; elsewhere it only leaves the signal-cleanup table, once
+  // rank 0 has done so (and merged: cleanup follows MergeCases).
+  auto cleanup = [&] {
+    if (rank == 0) scratch.reset();
+#ifdef HERON_WITH_MPI
+    MPI_Barrier(MPI_COMM_WORLD);
+#endif
+    scratch.reset();
+  };
 
   const ThreadScope threads(args.options.threads);
   std::size_t observers = 0;
