@@ -18,7 +18,9 @@
 # 6. A command-line error under np 2: printed once, the same exit status on
 #    every rank.
 # 7. SIGTERM during `heron sweep` (serial, and mpirun -np 2): no temporary
-#    file or directory is left beside the target, which keeps its old bytes.
+#    file or directory is left beside the target, which keeps its old bytes;
+#    also when one rank is slow to clean up (mpirun's SIGKILL follows the
+#    first rank to exit).
 # 8. A flyover case: its HDF5 datasets and CSV identical to one process's
 #    (both schedules); --report refused once, exit 2.
 set -euo pipefail
@@ -208,7 +210,7 @@ killed_sweep() {  # $1: label, $2: processes (ranks), then the command line
   local p deadline=$((SECONDS + 600)) running=
   for p in $pids; do while alive "$p" && [ $SECONDS -lt $deadline ]; do sleep 0.05; done; done
   for p in $pids; do if alive "$p"; then running="$running $p"; kill -KILL "$p"; fi; done
-  kill $watchdog 2>/dev/null; wait $watchdog 2>/dev/null || true
+  kill $watchdog $(pgrep -P $watchdog) 2>/dev/null; wait $watchdog 2>/dev/null || true
   label="$what: every heron process ended (still running:${running:- none})"; check [ -z "$running" ]
   label="$what: killed, non-zero exit ($rc)"; check [ "$rc" -ne 0 -a "$rc" -ne 137 ]
   label="$what: no scratch directory or temporary file left"
@@ -219,6 +221,41 @@ killed_sweep() {  # $1: label, $2: processes (ranks), then the command line
 }
 killed_sweep "SIGTERM during a serial sweep" 1 "$serial" sweep
 killed_sweep "SIGTERM during an np 2 sweep" 2 mpirun --allow-run-as-root --oversubscribe -np 2 "$mpi" sweep --threads 1
+# 7b. One rank slow to clean up. mpirun sends SIGTERM to every rank and
+#     then SIGKILL to every rank as soon as the first one has exited: a rank
+#     whose handler has not finished by then dies with its files in place
+#     unless the others wait for it. strace delays the first unlink of one
+#     held rank's handler by 0.3 s (skipped without a usable strace).
+slow_rank_sweep() {
+  local what="SIGTERM during an np 2 sweep, one rank slow to clean up"
+  if ! strace -o /dev/null -e inject=unlink:delay_enter=1 true 2>/dev/null; then
+    echo "SKIP: $what (no strace with fault injection)"; return
+  fi
+  rm -rf killed.h5.sweep.* killed.h5.tmp.* && : > kill.log
+  echo "old bytes" > killed.h5 && cp killed.h5 killed.old
+  HERON_TEST_HOLD=evaluation:2 mpirun --allow-run-as-root --oversubscribe -np 2 "$mpi" sweep --threads 1 kill.txt \
+    -o killed.h5 -q > kill.log 2>&1 & local pid=$!
+  ( sleep 600; kill -KILL $pid 2>/dev/null ) & local watchdog=$!
+  while [ "$(holding)" -lt 2 ] && alive $pid; do sleep 0.05; done
+  local pids; pids=$(sed -n 's/^heron: holding at evaluation 2 (HERON_TEST_HOLD), pid \([0-9]*\)$/\1/p' kill.log)
+  local slow=${pids##*[^0-9]}
+  strace -p "$slow" -f -o strace-slow.log -e trace=unlink -e inject=unlink:delay_enter=300000:when=1 & local tracer=$!
+  until grep -q '^TracerPid:[[:space:]]*[1-9]' "/proc/$slow/status" 2>/dev/null || ! alive "$slow"; do sleep 0.05; done
+  kill -TERM $pid
+  set +e; wait $pid; local rc=$?; set -e
+  local p running= deadline=$((SECONDS + 600))
+  for p in $pids; do while alive "$p" && [ $SECONDS -lt $deadline ]; do sleep 0.05; done; done
+  for p in $pids; do if alive "$p"; then running="$running $p"; kill -KILL "$p"; fi; done
+  wait $tracer 2>/dev/null || true
+  kill $watchdog $(pgrep -P $watchdog) 2>/dev/null; wait $watchdog 2>/dev/null || true
+  label="$what: every heron process ended (still running:${running:- none})"; check [ -z "$running" ]
+  label="$what: killed, non-zero exit ($rc)"; check [ "$rc" -ne 0 -a "$rc" -ne 137 ]
+  local left; left=$(ls -d killed.h5.sweep.* killed.h5.sweep.*/* killed.h5.tmp.* 2>/dev/null | tr '\n' ' ' || true)
+  label="$what: no scratch directory or temporary file left (${left:-none})"; check [ -z "$left" ]
+  label="$what: the target keeps its old bytes"; check cmp killed.old killed.h5
+  cat kill.log >> kill-all.log
+}
+slow_rank_sweep
 
 # 8. A flyover ([flight]): the same RunFlyover, its hub-relative points
 #    shared out among the ranks; the files compared with one process's
