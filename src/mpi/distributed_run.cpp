@@ -33,7 +33,7 @@ double Now() { return MPI_Wtime(); }
 // A failure inside a collective HDF5 call sequence cannot be agreed on (the
 // other ranks may be blocked in the same call): end the job. MPI_Abort makes
 // mpirun send SIGTERM to every rank, whose handler removes the temporary
-// output file (src/output_file.cpp).
+// output file (src/base/output_file.cpp).
 [[noreturn]] void AbortJob(int rank, const std::string& what) {
   std::fprintf(stderr, "heron: error (rank %d, during a collective write; aborting the job): %s\n", rank,
                what.c_str());

@@ -34,7 +34,7 @@
 // CSV rows, so the CSV is byte for byte the serial one; memory stays bounded
 // by one epoch. The report (the plain observer list) is printed by rank 0.
 //
-// A flyover case ([flight]) goes through RunFlyover (heron/flyover.hpp) as
+// A flyover case ([flight]) goes through RunFlyover (heron/flyover/flyover.hpp) as
 // in one process, with the same scheduler handing every leg's hub-relative
 // points out as tasks; at each epoch's end every rank receives the whole
 // block (MPI_Allgatherv), so every rank runs the same exposure stage on the
@@ -77,8 +77,8 @@ struct RunResult {
   bool root = false;           // this is rank 0, which prints
   Summary summary;             // the run's, with the convergence over every rank
   std::string summary_line;    // rank 0: the summary with the ranks' shares and timings
-  // A case with [flight] (RunFlyover): its exit status does not depend on
-  // the convergence, as in one process.
+  // A case with [flight] (RunFlyover): exit status 3 when its convergence
+  // criterion failed, as in one process and as for a snapshot.
   bool flyover = false;
 };
 

@@ -26,4 +26,6 @@ unsigned long long MpiProcesses::Sum(unsigned long long value) const {
   return value;
 }
 
+void MpiProcesses::Barrier() const { MPI_Barrier(comm_); }
+
 }  // namespace heron::mpi

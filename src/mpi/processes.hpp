@@ -19,6 +19,7 @@ class MpiProcesses final : public Processes {
   Failure Agree(const Failure& mine) const override;  // mpi::Agree (mpi/agree.hpp)
   void Broadcast(std::string& text) const override;
   unsigned long long Sum(unsigned long long value) const override;
+  void Barrier() const override;
 
  private:
   MPI_Comm comm_;

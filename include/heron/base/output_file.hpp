@@ -61,8 +61,11 @@ class AtomicOutputFile {
 // files). While it lives, SIGINT/SIGTERM/SIGHUP (after InstallSignalCleanup)
 // unlink those files, after the process's own live temporary files, and then
 // remove the directory if it is empty. Several processes (MPI ranks) may
-// register the same directory: each one's handler removes what it can and
-// the last to finish removes the directory.
+// register the same directory: each one's handler removes what it can; the
+// owner (the process that made it) removes the directory once the others
+// have emptied it, and the others end only once it is gone (each wait
+// bounded), so that a launcher that kills every process when the first one
+// ends leaves nothing behind.
 class ScratchDirectory {
  public:
   // create: make the directory (mode 0777 & ~umask; it must not exist) and

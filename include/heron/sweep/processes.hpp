@@ -29,6 +29,9 @@ class Processes {
 
   // The sum of every process's `value`, on every process (collective).
   virtual unsigned long long Sum(unsigned long long value) const = 0;
+
+  // Returns once every process has called it (collective).
+  virtual void Barrier() const = 0;
 };
 
 // This process alone: process 0 of 1, whose collective steps leave
@@ -40,6 +43,7 @@ class OneProcess final : public Processes {
   Failure Agree(const Failure& mine) const override { return mine; }
   void Broadcast(std::string& /*text*/) const override {}
   unsigned long long Sum(unsigned long long value) const override { return value; }
+  void Barrier() const override {}
 };
 
 }  // namespace heron
