@@ -39,6 +39,17 @@ AzimuthSeries AzimuthSeries::Constant(double value) {
   return s;
 }
 
+void FourierSums(std::span<const double> samples, int k, double& c, double& d) {
+  const int M = static_cast<int>(samples.size());
+  c = 0.0;
+  d = 0.0;
+  for (int m = 0; m < M; ++m) {
+    const double arg = 2.0 * kPi * static_cast<double>((static_cast<long>(k) * m) % M) / M;
+    c += samples[m] * std::cos(arg);
+    d += samples[m] * std::sin(arg);
+  }
+}
+
 AzimuthSeries AzimuthSeries::FromSamples(std::span<const double> samples) {
   const int M = static_cast<int>(samples.size());
   AzimuthSeries s;
@@ -48,12 +59,7 @@ AzimuthSeries AzimuthSeries::FromSamples(std::span<const double> samples) {
   s.sin.assign(K + 1, 0.0);
   for (int k = 0; k <= K; ++k) {
     double c = 0.0, d = 0.0;
-    for (int m = 0; m < M; ++m) {
-      // Reduce k m mod M before taking the angle, so the sample grid is exact.
-      const double arg = 2.0 * kPi * static_cast<double>((static_cast<long>(k) * m) % M) / M;
-      c += samples[m] * std::cos(arg);
-      d += samples[m] * std::sin(arg);
-    }
+    FourierSums(samples, k, c, d);
     const bool edge = (k == 0) || (2 * k == M);
     s.cos[k] = (edge ? 1.0 : 2.0) * c / M;
     s.sin[k] = (edge ? 0.0 : 2.0 * d / M);

@@ -19,11 +19,7 @@ AzimuthSeries Analyse(const std::vector<double>& w, int K) {
   s.sin.assign(K + 1, 0.0);
   for (int k = 0; k <= K; ++k) {
     double c = 0.0, d = 0.0;
-    for (int m = 0; m < M; ++m) {
-      const double arg = 2.0 * kPi * static_cast<double>((static_cast<long>(k) * m) % M) / M;
-      c += w[m] * std::cos(arg);
-      d += w[m] * std::sin(arg);
-    }
+    FourierSums(w, k, c, d);
     s.cos[k] = (k == 0 ? 1.0 : 2.0) * c / M;
     s.sin[k] = (k == 0 ? 0.0 : 2.0 * d / M);
   }

@@ -42,6 +42,12 @@ struct AzimuthSeries {
   static AzimuthSeries Constant(double value);
 };
 
+// The discrete Fourier sums of M equally spaced samples at harmonic k:
+// c = sum_m w_m cos(2 pi k m / M), d = sum_m w_m sin(2 pi k m / M), with
+// k m reduced mod M before the angle is taken, so the sample grid is exact.
+// FromSamples and the 1969 analysis (list items 6-7) scale them their ways.
+void FourierSums(std::span<const double> samples, int k, double& c, double& d);
+
 // How the deck (Table II, IND) gave the blade data; kept for the report and
 // the 1969 discretisation, which samples both forms at M azimuth stations.
 enum class InputForm { kTimeHistory = 1, kHarmonics = 2 };
