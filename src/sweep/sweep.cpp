@@ -246,6 +246,16 @@ int RunSweep(const SweepRequest& request) {
   // launcher kills the others) while rank 0 still has files to remove.
   Failure failure = CaptureFailure([&] {
     cases = ReadSweepList(args.list_path);
+    // No case file is the output (the files themselves, not their
+    // spellings): refused before any case is read or computed.
+    const std::string output_option = request.hdf5_path.empty() ? "the default output" : "-o";
+    for (const SweepCase& c : cases) {
+      if (SameFile(args.hdf5_path, c.path)) {
+        ThrowInputError(output_option + " " + args.hdf5_path, "", "an output path other than the inputs",
+                        "case " + c.name + " " + c.path + " of the sweep list " + args.list_path +
+                            " (the same file)");
+      }
+    }
     if (rank == 0) {
       const fs::path dir = fs::path(args.hdf5_path).parent_path();
       work = ((dir.empty() ? fs::path(".") : dir) /

@@ -450,6 +450,40 @@ TEST_F(Cli, SweepRefusesAnOutputThatIsItsList) {
   EXPECT_EQ(ReadFile(work() / "list.txt"), original);
 }
 
+TEST_F(Cli, SweepRefusesAnOutputThatIsOneOfItsCasesBeforeComputingAny) {
+  // A good case first: nothing of it may be computed or written either.
+  fs::copy_file(kSource / "configs" / "h34-level-flight.toml", work() / "first.toml");
+  fs::copy_file(kSource / "configs" / "h34-footprint.toml", work() / "case.toml");
+  fs::create_directories(work() / "sub");
+  fs::create_symlink("../case.toml", work() / "sub" / "link.toml");
+  std::ofstream(work() / "list.txt") << "first.toml\ncase.toml\n";
+  const std::string original = ReadFile(work() / "case.toml");
+  const std::vector<std::string> before = {"case.toml", "first.toml", "list.txt", "sub"};
+  for (const std::string& output : std::vector<std::string>{"./sub/../case.toml", "sub/link.toml", Quote(work() / "case.toml")}) {
+    const Result r = Heron("sweep list.txt -o " + output);
+    EXPECT_EQ(r.exit_code, 2) << output << ": " << r.err;
+    EXPECT_NE(r.err.find(": expected an output path other than the inputs, found case case "), std::string::npos)
+        << output << ": " << r.err;
+    EXPECT_NE(r.err.find("-o "), std::string::npos) << "the option is named: " << r.err;
+    EXPECT_NE(r.err.find("of the sweep list list.txt (the same file)"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("first"), std::string::npos) << "no case is run: " << r.err;
+    std::vector<std::string> files = WorkFiles();
+    std::sort(files.begin(), files.end());
+    EXPECT_EQ(files, before) << output;
+    EXPECT_EQ(ReadFile(work() / "case.toml"), original) << output;
+  }
+  // The default output, <LIST stem>.h5, is a case too.
+  std::ofstream(work() / "cases.txt") << "first.toml\ncases.h5\n";
+  std::ofstream(work() / "cases.h5") << "not results\n";
+  const Result r = Heron("sweep cases.txt");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("the default output cases.h5: expected an output path other than the inputs, found case "
+                       "cases"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(ReadFile(work() / "cases.h5"), "not results\n");
+}
+
 TEST_F(Cli, ReportHoldsEveryObserverOfAListLongerThanOneBlock) {
   // 20,000 listed observers arrive at the sinks in more than one block.
   std::string observers = "observers = [";

@@ -4,7 +4,9 @@
 //
 // LIST is a text file naming case files, one per line (blank lines and lines
 // starting with # are skipped), or a TOML file (*.toml) with
-// `cases = ["a.toml", "b.deck", ...]`; paths are relative to LIST.
+// `cases = ["a.toml", "b.deck", ...]`; paths are relative to LIST. OUT.h5
+// may be none of the case files (heron::SameFile: the file itself, whatever
+// its spelling): such a sweep is refused (exit 2) before any case is read.
 //
 // In one process the cases run one after another (oneTBB inside each), each
 // through RunCase. On several processes (SweepRequest::processes: the MPI
