@@ -31,7 +31,7 @@ struct SourceSphereField;
 
 namespace heron::gis {
 
-inline constexpr int kInterfaceVersion = 1;
+inline constexpr int kInterfaceVersion = 2;
 
 // The projected CRS of an EPSG code as OGC WKT, or, when `problem` is not
 // empty, why the code does not name a projected CRS in metres ("unknown to

@@ -8,6 +8,7 @@
 //
 // heron export FILE.h5 (--geotiff OUT.tif | --contours OUT.geojson --levels 55,60,65)
 //              [--level oaspl|dba|spl|sel_a|sel_z|lasmax|lafmax] [--harmonic K] [--source TAG] [--set NAME]
+//              [--geojson projected|rfc7946]
 // heron export FILE.h5 --aam-sphere OUT.nc [--set NAME] [--source TAG]
 // heron export FILE.h5 --norah2-sphere OUT.hem [--set NAME] [--source TAG]
 //
@@ -47,6 +48,14 @@ inline void AddExportOptions(CLI::App& app, ExportOptions& options) {
                  "write filled bands between --levels as GeoJSON polygons (attributes "
                  "level_min_db, level_max_db); their areas go to the summary")
       ->type_name("OUT.geojson");
+  app.add_option_function<std::string>(
+         "--geojson",
+         [&options](const std::string& flavour) { options.geojson_rfc7946 = flavour == "rfc7946"; },
+         "the GeoJSON of --contours and --bands: projected (the default: the map coordinates of the "
+         "georeference, with a crs member) or rfc7946 (for web maps: WGS 84 longitude, latitude to 7 "
+         "decimals, polygons wound by the right-hand rule, no crs member; needs a georeferenced file)")
+      ->check(CLI::IsMember({"projected", "rfc7946"}))
+      ->type_name("FORM");
   CLI::Option* levels = app.add_option_function<std::string>(
       "--levels",
       [&options](const std::string& text) {
@@ -89,7 +98,7 @@ inline void AddExportOptions(CLI::App& app, ExportOptions& options) {
   app.parse_complete_callback([&app, &options] {
     if (!options.aam_sphere_path.empty() || !options.norah2_sphere_path.empty()) {
       const char* sphere = options.aam_sphere_path.empty() ? "--norah2-sphere" : "--aam-sphere";
-      for (const char* other : {"--geotiff", "--contours", "--bands", "--levels", "--level", "--harmonic"}) {
+      for (const char* other : {"--geotiff", "--contours", "--bands", "--levels", "--level", "--harmonic", "--geojson"}) {
         if (app.count(other) > 0) {
           throw CLI::ValidationError(sphere, std::string("goes alone (with --set, --source), not with ") + other);
         }
@@ -108,6 +117,9 @@ inline void AddExportOptions(CLI::App& app, ExportOptions& options) {
     }
     if (!wants_levels && has_levels) {
       throw CLI::ValidationError("--levels", "only applies with --contours or --bands OUT.geojson");
+    }
+    if (!wants_levels && app.count("--geojson") > 0) {
+      throw CLI::ValidationError("--geojson", "only applies with --contours or --bands OUT.geojson");
     }
     if (options.level == "spl" && app.count("--harmonic") == 0) {
       throw CLI::ValidationError("--level spl", "needs --harmonic K (the harmonic number)");

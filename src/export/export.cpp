@@ -77,13 +77,14 @@ std::string ExportSummary::BriefReport() const {
   out << " (" << columns << " x " << rows << ", " << units << ", "
       << (epsg > 0 ? "EPSG:" + std::to_string(epsg) : std::string("no CRS")) << ")";
   if (!geotiff_path.empty()) out << " -> " << geotiff_path;
+  const char* rfc7946 = geojson_rfc7946 ? ", RFC 7946: WGS 84 longitude, latitude" : "";
   if (!contours_path.empty()) {
     out << (geotiff_path.empty() ? " -> " : ", ") << contours_path << " (" << contour_lines
-        << " contour lines)";
+        << " contour lines" << rfc7946 << ")";
   }
   if (!bands_path.empty()) {
     out << (geotiff_path.empty() && contours_path.empty() ? " -> " : ", ") << bands_path << " ("
-        << bands.size() << " filled bands)";
+        << bands.size() << " filled bands" << rfc7946 << ")";
   }
   // One line per band, lowest first, with the area at or above its lower level.
   double above = 0.0;
@@ -192,7 +193,19 @@ ExportSummary RunExport(const ExportOptions& given) {
     }
   }
 
+  if (options.geojson_rfc7946 && options.contours_path.empty() && options.bands_path.empty()) {
+    ThrowInputError("--geojson rfc7946", "", "--contours OUT.geojson and/or --bands OUT.geojson beside it",
+                    "neither");
+  }
+
   const Field field = ReadField(options);
+  if (options.geojson_rfc7946 && !field.georeferenced) {
+    ThrowInputError("--geojson rfc7946", "",
+                    "a georeferenced results file (RFC 7946 GeoJSON is WGS 84 longitude, latitude: a case with "
+                    "a [georeference] table)",
+                    options.input_h5 + ": /" + field.set +
+                        " has no georeference (no crs variable), only the fixed axes X, Y in metres");
+  }
   const Raster raster = LayOut(field, options.input_h5);
 
   ExportSummary summary;
@@ -203,6 +216,7 @@ ExportSummary RunExport(const ExportOptions& given) {
   summary.columns = static_cast<std::size_t>(raster.columns);
   summary.rows = static_cast<std::size_t>(raster.rows);
   summary.epsg = field.georeferenced ? field.georeference.epsg : 0;
+  summary.geojson_rfc7946 = options.geojson_rfc7946;
   if (!field.georeferenced) {
     summary.warnings.push_back(options.input_h5 + ": /" + field.set +
                                " has no georeference (no crs variable): the output has no CRS; "

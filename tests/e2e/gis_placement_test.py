@@ -315,6 +315,118 @@ class ExportNodataHarmonicAndBands(unittest.TestCase):
                                  % (rows[i][0], rows[i][1], area, counted, inside.sum()))
 
 
+def geojson_rings(path):
+    """Each line string or polygon ring of a GeoJSON file as an (n, 2) array,
+    with whether it is a polygon's exterior (None for a line)."""
+    rings = []
+    for feature in json.loads(pathlib.Path(path).read_text())["features"]:
+        geometry = feature["geometry"]
+        kind, coordinates = geometry["type"], geometry["coordinates"]
+        if kind == "LineString":
+            rings.append((np.array(coordinates, dtype=float), None))
+        elif kind == "MultiLineString":
+            rings.extend((np.array(line, dtype=float), None) for line in coordinates)
+        else:
+            polygons = [coordinates] if kind == "Polygon" else coordinates
+            for polygon in polygons:
+                rings.extend((np.array(ring, dtype=float), i == 0) for i, ring in enumerate(polygon))
+    return rings
+
+
+def shoelace(ring):
+    """Twice the signed area: positive for a counterclockwise ring."""
+    x, y = ring[:, 0], ring[:, 1]
+    return float(np.sum(x[:-1] * y[1:] - x[1:] * y[:-1]))
+
+
+class ExportGeoJsonForWebMaps(unittest.TestCase):
+    """--geojson rfc7946: WGS 84 longitude, latitude, right-hand-rule
+    polygons, no crs member; the reference is the default (projected)
+    export of the same levels transformed by gdaltransform (PROJ as a user
+    runs it)."""
+
+    LEVELS = "60,70,80"
+
+    def setUp(self):
+        self.h5 = make_case("north-up")
+
+    def export(self, option, name, *extra):
+        out = WORK / name
+        result = run(HERON, "export", self.h5, option, out, "--levels", self.LEVELS, *extra)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        return out, result.stderr
+
+    def check(self, option):
+        projected, _ = self.export(option, "map%s.geojson" % option)
+        web, summary = self.export(option, "web%s.geojson" % option, "--geojson", "rfc7946")
+        self.assertIn("RFC 7946", summary)
+        document = json.loads(web.read_text())
+        self.assertNotIn("crs", document, "RFC 7946 section 4: no crs member")
+        self.assertIn("crs", json.loads(projected.read_text()), "the default keeps the 2008 crs member")
+        map_rings, web_rings = geojson_rings(projected), geojson_rings(web)
+        self.assertTrue(map_rings)
+        self.assertEqual(len(map_rings), len(web_rings))
+        points = np.concatenate([ring for ring, _ in map_rings])
+        result = run("gdaltransform", "-s_srs", "EPSG:32631", "-t_srs", "+proj=longlat +datum=WGS84",
+                     input="\n".join("%.3f %.3f" % tuple(p) for p in points) + "\n")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        reference = np.array([[float(v) for v in line.split()[:2]] for line in result.stdout.split("\n") if line])
+        self.assertEqual(len(reference), len(points))
+        start = 0
+        for (map_ring, _), (web_ring, exterior) in zip(map_rings, web_rings):
+            expected = reference[start:start + len(map_ring)]
+            start += len(map_ring)
+            self.assertEqual(len(web_ring), len(map_ring))
+            # Within the lon/lat ranges, and near the georeference (UTM 31N, 3 deg E).
+            self.assertTrue(np.all(np.abs(web_ring[:, 0]) <= 180) and np.all(np.abs(web_ring[:, 1]) <= 90))
+            np.testing.assert_allclose(web_ring[:, 0], 2.3, atol=0.1)
+            np.testing.assert_allclose(web_ring[:, 1], 48.85, atol=0.1)
+            # 7 decimals (11 mm or less), and a rewound ring is the map's backwards.
+            same = np.abs(web_ring - expected).max() <= 1e-7
+            if not same and exterior is not None:
+                same = np.abs(web_ring[::-1] - expected).max() <= 1e-7
+            self.assertTrue(same, "ring from %s: %s, PROJ gives %s" % (map_ring[0], web_ring[0], expected[0]))
+            np.testing.assert_allclose(web_ring * 1e7, np.round(web_ring * 1e7), atol=1e-3)
+            if exterior is not None:
+                area = shoelace(web_ring)
+                if exterior:
+                    self.assertGreater(area, 0.0, "RFC 7946 section 3.1.6: exterior rings counterclockwise")
+                else:
+                    self.assertLess(area, 0.0, "RFC 7946 section 3.1.6: holes clockwise")
+        return web_rings
+
+    def test_contour_lines_in_longitude_latitude(self):
+        self.check("--contours")
+
+    def test_bands_in_longitude_latitude_wound_by_the_right_hand_rule(self):
+        rings = self.check("--bands")
+        self.assertTrue(any(exterior is False for _, exterior in rings), "some band has a hole")
+
+    def test_ogr_reads_wgs_84(self):
+        web, _ = self.export("--bands", "ogr.geojson", "--geojson", "rfc7946")
+        result = run("ogrinfo", "-ro", "-so", "-al", web)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("WGS 84", result.stdout)
+        self.assertNotIn("UTM", result.stdout)
+
+    def test_a_file_without_georeference_is_refused(self):
+        case = re.sub(r"^\[georeference\]\n(?:[^\[\n].*\n|\n)*", "",
+                      (SOURCE / "configs" / "h34-footprint.toml").read_text(), flags=re.M)
+        self.assertNotIn("epsg", case)
+        h5 = run_once("no-georeference", case.replace("spacing = 10.0", "spacing = 250.0"))
+        out = WORK / "refused.geojson"
+        result = run(HERON, "export", h5, "--contours", out, "--levels", self.LEVELS, "--geojson", "rfc7946")
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("--geojson rfc7946", result.stderr)
+        self.assertIn("no georeference", result.stderr)
+        self.assertFalse(out.exists())
+        # Without a contour or band output the option is a mistake too.
+        result = run(HERON, "export", self.h5, "--geotiff", WORK / "refused.tif", "--geojson", "rfc7946")
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("--geojson", result.stderr)
+        self.assertFalse((WORK / "refused.tif").exists())
+
+
 class PlotSaysWhatTheMapIs(unittest.TestCase):
     def setUp(self):
         self.h5 = make_case("north-up")

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -375,6 +376,165 @@ TEST_F(Gis, GeoTiffAndContoursTogether) {
   EXPECT_GT(ReadContours(options.contours_path).features, 0u);
 }
 
+// --- RFC 7946 GeoJSON --------------------------------------------------------
+
+// The vertices of every feature of a GeoJSON file, one list per line string
+// or polygon ring, with whether the ring is a polygon's exterior.
+struct Ring {
+  std::vector<std::pair<double, double>> points;
+  bool exterior = false;
+};
+
+void CollectRings(OGRGeometryH geometry, std::vector<Ring>& rings) {
+  const OGRwkbGeometryType type = wkbFlatten(OGR_G_GetGeometryType(geometry));
+  if (type == wkbLineString || type == wkbLinearRing) {
+    Ring ring;
+    for (int i = 0; i < OGR_G_GetPointCount(geometry); ++i) {
+      ring.points.emplace_back(OGR_G_GetX(geometry, i), OGR_G_GetY(geometry, i));
+    }
+    rings.push_back(std::move(ring));
+  } else if (type == wkbPolygon) {
+    for (int i = 0; i < OGR_G_GetGeometryCount(geometry); ++i) {
+      CollectRings(OGR_G_GetGeometryRef(geometry, i), rings);
+      rings.back().exterior = i == 0;
+    }
+  } else {
+    ASSERT_TRUE(type == wkbMultiPolygon || type == wkbMultiLineString) << OGRGeometryTypeToName(type);
+    for (int i = 0; i < OGR_G_GetGeometryCount(geometry); ++i) CollectRings(OGR_G_GetGeometryRef(geometry, i), rings);
+  }
+}
+
+std::vector<Ring> ReadRings(const fs::path& path) {
+  std::vector<Ring> rings;
+  GDALDatasetH ds = GDALOpenEx(path.c_str(), GDAL_OF_VECTOR, nullptr, nullptr, nullptr);
+  EXPECT_NE(ds, nullptr) << path;
+  if (ds == nullptr) return rings;
+  OGRLayerH layer = GDALDatasetGetLayer(ds, 0);
+  OGR_L_ResetReading(layer);
+  while (OGRFeatureH feature = OGR_L_GetNextFeature(layer)) {
+    if (OGRGeometryH geometry = OGR_F_GetGeometryRef(feature)) CollectRings(geometry, rings);
+    OGR_F_Destroy(feature);
+  }
+  GDALClose(ds);
+  return rings;
+}
+
+// Twice the signed area (shoelace): positive for a counterclockwise ring.
+double SignedArea2(const Ring& ring) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 1 < ring.points.size(); ++i) {
+    sum += ring.points[i].first * ring.points[i + 1].second - ring.points[i + 1].first * ring.points[i].second;
+  }
+  return sum;
+}
+
+std::string FileText(const fs::path& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  EXPECT_NE(f, nullptr) << path;
+  std::string text;
+  if (f == nullptr) return text;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
+  std::fclose(f);
+  return text;
+}
+
+TEST_F(Gis, Rfc7946GeoJsonIsLongitudeLatitudeWoundByTheRightHandRuleWithoutCrs) {
+  const fs::path input = Fixture();
+  for (const bool bands : {false, true}) {
+    SCOPED_TRACE(bands ? "--bands" : "--contours");
+    heron::ExportOptions projected = Options(input);
+    projected.contour_levels = {65.0, 70.0, 75.0, 80.0};
+    heron::ExportOptions rfc = projected;
+    rfc.geojson_rfc7946 = true;
+    std::string& projected_path = bands ? projected.bands_path : projected.contours_path;
+    std::string& rfc_path = bands ? rfc.bands_path : rfc.contours_path;
+    projected_path = (dir() / (bands ? "bands-map.geojson" : "contours-map.geojson")).string();
+    rfc_path = (dir() / (bands ? "bands-web.geojson" : "contours-web.geojson")).string();
+    const heron::ExportSummary map_summary = heron::RunExport(projected);
+    const heron::ExportSummary web_summary = heron::RunExport(rfc);
+    EXPECT_NE(web_summary.BriefReport().find("RFC 7946"), std::string::npos) << web_summary.BriefReport();
+    EXPECT_EQ(map_summary.BriefReport().find("RFC 7946"), std::string::npos) << map_summary.BriefReport();
+    EXPECT_EQ(map_summary.contour_lines, web_summary.contour_lines);
+    // Band areas stay the map's square metres.
+    ASSERT_EQ(map_summary.bands.size(), web_summary.bands.size());
+    for (std::size_t i = 0; i < map_summary.bands.size(); ++i) {
+      EXPECT_NEAR(web_summary.bands[i].area_m2, map_summary.bands[i].area_m2, 1e-6 * map_summary.bands[i].area_m2);
+    }
+
+    const std::string text = FileText(rfc_path);
+    EXPECT_EQ(text.find("\"crs\""), std::string::npos) << "RFC 7946 has no crs member";
+    EXPECT_NE(FileText(projected_path).find("\"crs\""), std::string::npos) << "the default keeps its crs member";
+
+    // Every vertex is its map point's longitude, latitude, transformed
+    // through the module's map_to_lon_lat, to the file's 7 decimals.
+    const std::vector<Ring> map_rings = ReadRings(projected_path);
+    const std::vector<Ring> web_rings = ReadRings(rfc_path);
+    ASSERT_FALSE(map_rings.empty());
+    ASSERT_EQ(map_rings.size(), web_rings.size());
+    std::size_t exteriors = 0, interiors = 0;
+    for (std::size_t r = 0; r < map_rings.size(); ++r) {
+      const Ring& map = map_rings[r];
+      const Ring& web = web_rings[r];
+      ASSERT_EQ(map.points.size(), web.points.size()) << "ring " << r;
+      std::vector<heron::MapPoint> points;
+      for (const auto& [e, n] : map.points) points.push_back({e, n});
+      const std::vector<double> lon_lat = heron::MapToLonLat(32631, points);
+      // A ring the writer rewound is the map's ring backwards.
+      const auto matches = [&](bool reversed) {
+        const std::size_t n = web.points.size();
+        for (std::size_t i = 0; i < n; ++i) {
+          const auto& [lon, lat] = web.points[reversed ? n - 1 - i : i];
+          if (std::abs(lon - lon_lat[2 * i]) > 1e-7 || std::abs(lat - lon_lat[2 * i + 1]) > 1e-7) return false;
+        }
+        return true;
+      };
+      EXPECT_TRUE(matches(false) || (bands && matches(true))) << "ring " << r << " starts at (" << web.points[0].first
+                                                              << ", " << web.points[0].second << ")";
+      for (const auto& [lon, lat] : web.points) {
+        ASSERT_GE(lon, -180.0);
+        ASSERT_LE(lon, 180.0);
+        ASSERT_GE(lat, -90.0);
+        ASSERT_LE(lat, 90.0);
+        // 7 decimals at most.
+        EXPECT_NEAR(lon * 1e7, std::round(lon * 1e7), 1e-3);
+        EXPECT_NEAR(lat * 1e7, std::round(lat * 1e7), 1e-3);
+      }
+      if (bands) {
+        // RFC 7946 section 3.1.6: exteriors counterclockwise, holes clockwise.
+        if (web.exterior) {
+          ++exteriors;
+          EXPECT_GT(SignedArea2(web), 0.0) << "exterior ring " << r;
+        } else {
+          ++interiors;
+          EXPECT_LT(SignedArea2(web), 0.0) << "interior ring " << r;
+        }
+      }
+    }
+    if (bands) {
+      EXPECT_GT(exteriors, 0u);
+      EXPECT_GT(interiors, 0u) << "the fixture's bands have holes: both windings are checked";
+    }
+  }
+  EXPECT_EQ(Outputs().size(), 4u);
+}
+
+TEST_F(Gis, Rfc7946GeoJsonOfAFileWithoutGeoreferenceIsRefusedAndLeavesNoFile) {
+  const fs::path input = Fixture(false);
+  heron::ExportOptions options = Options(input);
+  options.contours_path = (dir() / "web.geojson").string();
+  options.bands_path = (dir() / "web-bands.geojson").string();
+  options.geotiff_path = (dir() / "local.tif").string();
+  options.contour_levels = {70.0};
+  options.geojson_rfc7946 = true;
+  ExpectRejected<heron::InputError>(options, {"--geojson rfc7946", input.string(), "/ground", "no georeference",
+                                              "longitude, latitude"});
+  options.contours_path.clear();
+  options.bands_path.clear();
+  ExpectRejected<heron::InputError>(options, {"--geojson rfc7946", "--contours"});
+  EXPECT_TRUE(Outputs().empty());
+}
+
 // --- bad requests: a message naming the file and variable, no file ----------
 
 TEST_F(Gis, BadRequestsThrowNamingTheVariableAndLeaveNoFile) {
@@ -508,6 +668,13 @@ TEST(ExportCli, ParsesTheOptions) {
   EXPECT_EQ(p.options.source, "rotor1");
   EXPECT_EQ(p.options.set, "ground");
   EXPECT_EQ(ParseExport({"--geotiff", "o.tif"}).options.level, "") << "not given: by the file (RunExport)";
+  EXPECT_FALSE(ParseExport({"--geotiff", "o.tif"}).options.geojson_rfc7946) << "the default: projected";
+  const ParsedCli web = ParseExport({"--bands", "o.geojson", "--levels", "60", "--geojson", "rfc7946"});
+  ASSERT_TRUE(web.ok) << web.error;
+  EXPECT_TRUE(web.options.geojson_rfc7946);
+  const ParsedCli map = ParseExport({"--contours", "o.geojson", "--levels", "60", "--geojson", "projected"});
+  ASSERT_TRUE(map.ok) << map.error;
+  EXPECT_FALSE(map.options.geojson_rfc7946);
 }
 
 TEST(ExportCli, RejectsBadCombinationsAndLevels) {
@@ -522,6 +689,9 @@ TEST(ExportCli, RejectsBadCombinationsAndLevels) {
       {{"--contours", "o.geojson", "--levels", "60,x"}, "\"x\" is not a number"},
       {{"--contours", "o.geojson", "--levels", "60,,65"}, "empty item"},
       {{"--contours", "o.geojson", "--levels", "nan"}, "not finite"},
+      {{"--geotiff", "o.tif", "--geojson", "rfc7946"}, "--geojson"},
+      {{"--contours", "o.geojson", "--levels", "60", "--geojson", "wgs84"}, "--geojson"},
+      {{"--aam-sphere", "o.nc", "--geojson", "rfc7946"}, "--geojson"},
   };
   for (const auto& [args, needle] : cases) {
     const ParsedCli p = ParseExport(args);

@@ -42,6 +42,12 @@ struct ExportOptions {
   std::string contours_path;            // write GeoJSON contour lines here when not empty
   std::string bands_path;               // write GeoJSON filled bands between the levels here
   std::vector<double> contour_levels;   // dB (or dB(A)), finite, strictly increasing
+  // The GeoJSON of contours_path and bands_path: false, GeoJSON 2008 in the
+  // map coordinates with a `crs` member (or the fixed axes without one);
+  // true, RFC 7946 (for web maps): WGS 84 longitude, latitude to 7
+  // decimals, polygons wound by the right-hand rule, no `crs` member. True
+  // needs a georeferenced set (else InputError naming --geojson rfc7946).
+  bool geojson_rfc7946 = false;
   // Write the source sphere `set` (default: the first) of source `source`
   // (default: the set's first) as an AAM pure-tone sphere here; alone, not
   // with --geotiff, --contours, --level or --harmonic.
@@ -54,7 +60,8 @@ struct ExportOptions {
 // One filled band of `heron export --bands`: the ground between two
 // consecutive levels (the lowest band from the field's minimum, the highest
 // up to its maximum), and its planar area in the map's (or the fixed axes')
-// metres.
+// metres (with RFC 7946 GeoJSON too: the bands' areas before they are
+// transformed to longitude, latitude).
 struct BandArea {
   double low_db = 0.0, high_db = 0.0;  // the band's levels, dB or dB(A)
   double area_m2 = 0.0;                // m^2, summed over the band's polygons
@@ -74,6 +81,7 @@ struct ExportSummary {
   std::size_t contour_lines = 0;            // features in the GeoJSON file
   std::string bands_path;                   // the band file written (empty: not requested)
   std::vector<BandArea> bands;              // from low to high levels
+  bool geojson_rfc7946 = false;             // the GeoJSON files are RFC 7946 (longitude, latitude)
   std::vector<std::string> warnings;        // one line each, without a "warning:" prefix
 
   // "/ground/oaspl (21 x 13, dB, EPSG:32631) -> out.tif, out.geojson (37 contour lines)",

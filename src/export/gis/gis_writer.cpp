@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iterator>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -133,13 +134,45 @@ void WriteGeoTiff(const std::string& temp, const std::string& target, const Rast
 
 namespace {
 
+// The GeoJSON file written and, for bands, each band's area.
+struct ContourLayer {
+  Dataset written;              // the file read back
+  std::vector<BandArea> bands;  // polygons only: planar areas, summed per band
+};
+
+// Planar area in the layer's metres (a projected CRS's grid area, or the
+// fixed axes'), summed per band, lowest band first.
+std::vector<BandArea> BandAreas(OGRLayerH layer) {
+  std::vector<BandArea> bands;
+  OGR_L_ResetReading(layer);
+  while (OGRFeatureH feature = OGR_L_GetNextFeature(layer)) {
+    BandArea band{OGR_F_GetFieldAsDouble(feature, 1), OGR_F_GetFieldAsDouble(feature, 2), 0.0};
+    if (OGRGeometryH geometry = OGR_F_GetGeometryRef(feature)) band.area_m2 = OGR_G_Area(geometry);
+    OGR_F_Destroy(feature);
+    auto same = std::find_if(bands.begin(), bands.end(),
+                             [&](const BandArea& b) { return b.low_db == band.low_db && b.high_db == band.high_db; });
+    if (same != bands.end()) {
+      same->area_m2 += band.area_m2;
+    } else {
+      bands.push_back(band);
+    }
+  }
+  std::sort(bands.begin(), bands.end(), [](const BandArea& a, const BandArea& b) { return a.low_db < b.low_db; });
+  return bands;
+}
+
 // GDAL's contour generator over an in-memory copy of the raster, into a
 // one-layer GeoJSON file at `temp`, read back to prove that it parses.
 // `polygons`: filled bands between the levels (fields id, level_min_db,
 // level_max_db) instead of lines (id, level_db).
-Dataset WriteContourLayer(const std::string& temp, const std::string& target, const Raster& raster,
-                          const Field& field, const ExportOptions& options, SrsHandle srs,
-                          bool polygons) {
+//
+// options.geojson_rfc7946: the file follows RFC 7946 (GDAL's RFC7946=YES):
+// the driver transforms the map coordinates to WGS 84 longitude, latitude,
+// winds polygons by the right-hand rule and writes no `crs` member; else
+// the 2008 GeoJSON of the map coordinates with a `crs` member.
+ContourLayer WriteContourLayer(const std::string& temp, const std::string& target, const Raster& raster,
+                               const Field& field, const ExportOptions& options, SrsHandle srs,
+                               bool polygons) {
   GdalErrors errors;
   const auto fail = [&](const std::string& what) -> std::runtime_error {
     return std::runtime_error("cannot write " + target + ": " + what + ": " + errors.Last());
@@ -172,10 +205,16 @@ Dataset WriteContourLayer(const std::string& temp, const std::string& target, co
   if (field.harmonic > 0) layer_name += "_k" + std::to_string(field.harmonic);
   if (polygons) layer_name += "_bands";
   // Millimetres are plenty for a noise contour; GDAL's default is 15 digits.
-  const char* layer_options[] = {"COORDINATE_PRECISION=3", nullptr};
+  // In degrees, 7 decimals are 11 mm of latitude or less.
+  const char* projected_options[] = {"COORDINATE_PRECISION=3", nullptr};
+  const char* rfc7946_options[] = {"RFC7946=YES", "COORDINATE_PRECISION=7", nullptr};
+  if (options.geojson_rfc7946 && srs == nullptr) {
+    throw std::runtime_error("cannot write " + target + ": RFC 7946 GeoJSON needs a georeference");
+  }
+  char** layer_options = const_cast<char**>(options.geojson_rfc7946 ? rfc7946_options : projected_options);
   OGRLayerH layer = GDALDatasetCreateLayer(polygons ? staging.get() : vector.get(), layer_name.c_str(), srs,
                                            polygons ? wkbMultiPolygon : wkbLineString,
-                                           polygons ? nullptr : const_cast<char**>(layer_options));
+                                           polygons ? nullptr : layer_options);
   if (layer == nullptr) throw fail("layer");
   std::vector<std::pair<const char*, OGRFieldType>> fields = {{"id", OFTInteger}};
   if (polygons) {
@@ -190,6 +229,7 @@ Dataset WriteContourLayer(const std::string& temp, const std::string& target, co
     OGR_Fld_Destroy(definition);
     if (status != OGRERR_NONE) throw fail(std::string("field ") + name);
   }
+  std::vector<BandArea> bands;
   CPLErr status = CE_None;
   if (polygons) {
     std::string levels = "FIXED_LEVELS=";
@@ -226,7 +266,8 @@ Dataset WriteContourLayer(const std::string& temp, const std::string& target, co
       OGR_F_Destroy(feature);
       if (update != OGRERR_NONE) throw fail("band levels");
     }
-    if (GDALDatasetCopyLayer(vector.get(), layer, layer_name.c_str(), const_cast<char**>(layer_options)) == nullptr) {
+    bands = BandAreas(layer);
+    if (GDALDatasetCopyLayer(vector.get(), layer, layer_name.c_str(), layer_options) == nullptr) {
       throw fail("GeoJSON layer");
     }
   }
@@ -239,7 +280,7 @@ Dataset WriteContourLayer(const std::string& temp, const std::string& target, co
   if (written == nullptr || GDALDatasetGetLayerCount(written.get()) != 1) {
     throw fail("reading the GeoJSON file back");
   }
-  return written;
+  return {std::move(written), std::move(bands)};
 }
 
 }  // namespace
@@ -247,33 +288,17 @@ Dataset WriteContourLayer(const std::string& temp, const std::string& target, co
 std::size_t WriteContours(const std::string& temp, const std::string& target,
                           const Raster& raster, const Field& field,
                           const ExportOptions& options, SrsHandle srs) {
-  const Dataset written = WriteContourLayer(temp, target, raster, field, options, srs, false);
-  const GIntBig count = OGR_L_GetFeatureCount(GDALDatasetGetLayer(written.get(), 0), TRUE);
+  const ContourLayer written = WriteContourLayer(temp, target, raster, field, options, srs, false);
+  const GIntBig count = OGR_L_GetFeatureCount(GDALDatasetGetLayer(written.written.get(), 0), TRUE);
   return static_cast<std::size_t>(std::max<GIntBig>(count, 0));
 }
 
 std::vector<BandArea> WriteBands(const std::string& temp, const std::string& target,
                                  const Raster& raster, const Field& field,
                                  const ExportOptions& options, SrsHandle srs) {
-  const Dataset written = WriteContourLayer(temp, target, raster, field, options, srs, true);
-  OGRLayerH layer = GDALDatasetGetLayer(written.get(), 0);
-  std::vector<BandArea> bands;
-  OGR_L_ResetReading(layer);
-  while (OGRFeatureH feature = OGR_L_GetNextFeature(layer)) {
-    BandArea band{OGR_F_GetFieldAsDouble(feature, 1), OGR_F_GetFieldAsDouble(feature, 2), 0.0};
-    // Planar area in the layer's metres (a projected CRS's grid area).
-    if (OGRGeometryH geometry = OGR_F_GetGeometryRef(feature)) band.area_m2 = OGR_G_Area(geometry);
-    OGR_F_Destroy(feature);
-    auto same = std::find_if(bands.begin(), bands.end(),
-                             [&](const BandArea& b) { return b.low_db == band.low_db && b.high_db == band.high_db; });
-    if (same != bands.end()) {
-      same->area_m2 += band.area_m2;
-    } else {
-      bands.push_back(band);
-    }
-  }
-  std::sort(bands.begin(), bands.end(), [](const BandArea& a, const BandArea& b) { return a.low_db < b.low_db; });
-  return bands;
+  // The areas of the bands as generated, in the map's metres (the file may
+  // hold longitude, latitude).
+  return WriteContourLayer(temp, target, raster, field, options, srs, true).bands;
 }
 
 }  // namespace heron::gis
