@@ -16,7 +16,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 start=$(date +%s)
 # The MPI packages are installed here only, never by the README's commands.
-bash tools/setup.sh openmpi-bin libopenmpi-dev libhdf5-openmpi-dev
+bash tools/setup.sh openmpi-bin libopenmpi-dev libhdf5-openmpi-dev strace  # strace: the slow-rank SIGTERM test
 
 # The serial reference: tools/test.sh's build/heron when it is current (has
 # `heron sweep`); otherwise a separate build-mpi-reference/ (build/ is never
