@@ -31,15 +31,18 @@ mkdir -p "$out/obj" "$out/artifacts"
 # compiled library.
 sanitize=(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 cxxflags=(-std=c++20 -O1 -g "${sanitize[@]}" -Iinclude -Isrc $(pkg-config --cflags tomlplusplus))
+# The base and the case they build, and the readers (src/<stage>/<file>.cpp).
 # georeference: the TOML reader checks an EPSG code (UTM zones built in,
-# utm_crs; others through GDAL/PROJ, in the GIS module that gis_loader
-# dlopens from the fuzzers' own directory: src/case/gis_module.hpp, built below).
-sources=(error azimuth_series observers case georeference utm_crs gis_loader propagation deck_reader config_reader
-         toml_keys observer_set_reader flight flight_reader)
-headers=(include/heron/*.hpp src/*.hpp src/gis/*.hpp)
+# utm_crs; others through GDAL/PROJ, in the GIS module that
+# gis_module_loader dlopens from the fuzzers' own directory:
+# src/case/gis_module.hpp, built below).
+sources=(base/error case/azimuth_series case/observers case/case case/atmosphere case/model_options case/flight
+         case/georeference case/utm_crs case/gis_module_loader
+         input/deck_reader input/config_reader input/toml_keys input/observer_set_reader input/flight_reader)
+mapfile -t headers < <(find include/heron src -name '*.hpp' | sort)
 objects=()
 for s in "${sources[@]}"; do
-  obj="$out/obj/$s.o"
+  obj="$out/obj/${s//\//_}.o"
   objects+=("$obj")
   # Rebuilt when the source, a header (public or in src/) or the flags change
   # (by content, not time stamps: a shared file system's clock may differ from
