@@ -132,6 +132,7 @@ add_library(heron_core STATIC
   src/run/run.cpp
   # flyover: exposure of fixed observers along a flight path
   src/flyover/flyover.cpp
+  src/flyover/harmonic_count.cpp
   src/flyover/sinks.cpp
   src/flyover/history.cpp
   src/flyover/sound.cpp

@@ -18,6 +18,7 @@ int RunFlyoverCommand(RunArguments& args, const Case& rotor_case, const std::str
   CheckFlyoverOutputs(rotor_case, args.report);
   // --history and --wav: checked before any output file is created.
   FlyoverOptions flyover;
+  flyover.settle_sel_a = !args.harmonics_given;  // exact mode only (RunFlyover)
   std::unique_ptr<FlyoverHistoryCsvSink> history_csv;
   std::unique_ptr<FlyoverWavSink> wav;
   const bool listening = !args.history_path.empty() || !args.wav_path.empty();
@@ -56,6 +57,7 @@ int RunFlyoverCommand(RunArguments& args, const Case& rotor_case, const std::str
   for (const auto& sink : owned) sinks.push_back(sink.get());
   FlyoverSummary summary;
   RunFlyover(rotor_case, args.options, sinks, &summary, {}, flyover);
+  for (const std::string& w : summary.warnings) std::cerr << "heron: warning: " << w << "\n";
   summary.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   PrintEpilogue(default_output ? args.hdf5_path : "", args.options.as_printed, summary.BriefReport(),
                 summary.evaluation.convergence.criterion);

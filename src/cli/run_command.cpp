@@ -61,7 +61,9 @@ void AddEvaluationOptions(CLI::App& command, std::string& mode, RunOptions& opti
       ->check(CLI::IsMember({"exact", "heron1"}));
   command.add_flag("--as-printed", options.as_printed,
                    "with --mode heron1: reproduce the two defects of the 1969 program");
-  command.add_option("--harmonics", options.harmonics, "exact mode: blade-passage harmonics reported (default 10)")
+  command.add_option("--harmonics", options.harmonics,
+                     "exact mode: blade-passage harmonics reported (default 10; a flyover without it raises K "
+                     "until SEL_A settles within 0.01 dB)")
       ->check(CLI::Range(1, 1000))
       ->type_name("K");
   // --threads and --samples are range-checked by RunOptions::Validate, whose
@@ -105,6 +107,7 @@ void AddRunOptions(CLI::App& run, RunArguments& args) {
                "print the report (in the style of the 1969 print) on stdout");
   AddQuietOption(run, args.quiet);
   AddEvaluationOptions(run, args.mode, args.options, args.compression);
+  run.get_option("--harmonics")->each([&args](const std::string&) { args.harmonics_given = true; });
   run.add_option("--terms", args.terms,
                  "noise terms: loading, thickness or loading,thickness (default: every term the case has "
                  "data for; thickness needs station volumes, exact mode)")

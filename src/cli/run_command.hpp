@@ -23,6 +23,7 @@ struct RunArguments {
   std::string terms = "default";
   bool report = false;
   bool quiet = false;
+  bool harmonics_given = false;  // --harmonics given: a flyover keeps K as given (else it settles SEL_A)
   RunOptions options;
   int compression = kDefaultHdf5Compression;  // deflate level of -o, 0 = none
   std::string schedule = "dynamic";           // MPI builds: how observer tasks go to the ranks

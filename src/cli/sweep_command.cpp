@@ -27,6 +27,9 @@ void AddSweepOptions(CLI::App& sweep, SweepArguments& args) {
   sweep.add_option("-o,--output", r.hdf5_path, "the HDF5 file (default: <LIST stem>.h5)")
       ->type_name("OUT.h5");
   AddEvaluationOptions(sweep, args.mode, r.options, r.compression);
+  // Flyover cases choose K for SEL_A unless --harmonics is given, as in `heron run`.
+  r.settle_flyover_harmonics = true;
+  sweep.get_option("--harmonics")->each([&r](const std::string&) { r.settle_flyover_harmonics = false; });
   AddQuietOption(sweep, r.quiet);
 }
 

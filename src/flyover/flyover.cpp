@@ -17,6 +17,7 @@
 // of steps times the observers.
 
 #include "heron/flyover/flyover.hpp"
+#include "flyover/harmonic_count.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -28,6 +29,7 @@
 
 #include "heron/base/clock.hpp"
 #include "heron/base/error.hpp"
+#include "heron/levels/levels.hpp"
 #include "heron/levels/mean_square.hpp"
 #include "heron/levels/ripple.hpp"
 #include "heron/source/kinematics.hpp"
@@ -52,7 +54,10 @@ class MeanSquareCollector final : public Sink {
     std::vector<double>& ripple_f;
     std::vector<double>& ripple_s;
   };
-  explicit MeanSquareCollector(Out out, HarmonicCapture* capture = nullptr) : out_(out), capture_(capture) {}
+  // `half_a`: also the A-weighted mean squares of each source's first K / 2
+  // harmonics (the check of K, flyover/harmonic_count.hpp).
+  explicit MeanSquareCollector(Out out, HarmonicCapture* capture = nullptr, std::vector<double>* half_a = nullptr)
+      : out_(out), capture_(capture), half_a_(half_a) {}
   void WriteBlock(const BlockView& block) override {
     if (capture_ != nullptr) capture_->Take(block);
     const std::size_t J = block.positions.size(), R = block.spectra.rotors.size();
@@ -75,14 +80,33 @@ class MeanSquareCollector final : public Sink {
         }
         out_.ripple_f[block.first + j] = sum.fast;
         out_.ripple_s[block.first + j] = sum.slow;
+        if (half_a_ != nullptr) (*half_a_)[block.first + j] = HalfMeanSquareA(block, j);
       }
     });
   }
   void Finish(const ConvergenceSummary&) override {}
 
  private:
+  // As the levels stage's total_dba_db (independent sources by energy, each
+  // harmonic A-weighted at its received frequency), over k <= K / 2.
+  static double HalfMeanSquareA(const BlockView& block, std::size_t j) {
+    const std::vector<SourceLevels>& levels = block.levels.sources;
+    const std::size_t R = block.spectra.rotors.size();
+    double energy = 0.0;
+    for (std::size_t s = 0; s < levels.size(); ++s) {
+      if (!levels[s].independent) continue;
+      const RotorSpectra& spectra = s < R ? block.spectra.rotors[s] : block.spectra.groups[s - R];
+      const std::size_t K = static_cast<std::size_t>(levels[s].num_harmonics);
+      for (std::size_t k = 0; k < K / 2; ++k) {
+        const double spl = levels[s].spl_db[j * K + k];
+        if (std::isfinite(spl)) energy += PowerRatio(spl + AWeightingDb(spectra.frequency_hz[j * K + k]));
+      }
+    }
+    return MeanSquareFromLevel(LevelOfPowerRatio(energy));
+  }
   Out out_;
   HarmonicCapture* capture_ = nullptr;
+  std::vector<double>* half_a_ = nullptr;
 };
 
 // Whether `axis` values are uniform: x[i] = x[0] + i d to rounding.
@@ -117,6 +141,7 @@ struct LegPlan {
   ObserverSet points;              // the hub-relative points, leg-case axes
   std::vector<double> ms_a, ms_z;  // their mean squares, Pa^2
   std::vector<double> ripple_f, ripple_s;  // the peaks of their ripple's F and S responses, Pa^2
+  std::vector<double> ms_a_half;           // with `check`: of the first K / 2 harmonics, Pa^2
   std::optional<HarmonicCapture> capture;  // the harmonics of the points histories read
 
   // The evaluator's observer at P + xi moves with the hub at constant offset
@@ -348,11 +373,23 @@ std::string FlyoverSummary::BriefReport() const {
                 observers, sets, legs, mapped_legs, direct_legs, min_time_step_s, max_time_step_s, hub_relative_points,
                 observers > 0 ? static_cast<double>(hub_relative_points) / observers : 0.0, evaluation.threads,
                 evaluation.simd_level.c_str(), evaluation.evaluation_s, exposure_s, total_s);
-  return evaluation.propagation.empty() ? std::string(line) : std::string(line) + "; " + evaluation.propagation;
+  const std::string report = std::string(line) + "; K = " + std::to_string(harmonics) + " harmonics, " +
+                             harmonics_criterion;
+  return evaluation.propagation.empty() ? report : report + "; " + evaluation.propagation;
 }
 
 void RunFlyover(const Case& rc, const RunOptions& options, std::span<ExposureSink* const> sinks,
                 FlyoverSummary* summary, const RunControl& control, const FlyoverOptions& flyover) {
+  if (flyover.settle_sel_a && options.mode == Mode::kExact) {
+    RunFlyoverSettlingSelA(rc, options, sinks, summary, control, flyover);
+    return;
+  }
+  RunFlyoverEvaluation(rc, options, sinks, summary, control, flyover, nullptr);
+}
+
+void RunFlyoverEvaluation(const Case& rc, const RunOptions& options, std::span<ExposureSink* const> sinks,
+                          FlyoverSummary* summary, const RunControl& control, const FlyoverOptions& flyover,
+                          SelAHalves* check) {
   const auto start = std::chrono::steady_clock::now();
   if (!rc.flight) throw std::logic_error("RunFlyover: the case has no [flight]");
   const Flight& flight = *rc.flight;
@@ -396,13 +433,15 @@ void RunFlyover(const Case& rc, const RunOptions& options, std::span<ExposureSin
       plan.ms_z.assign(P, 0.0);
       plan.ripple_f.assign(P, 0.0);
       plan.ripple_s.assign(P, 0.0);
+      if (check != nullptr) plan.ms_a_half.assign(P, 0.0);
       fs.hub_relative_points += P;
       if (!history_observers.empty()) plan.capture.emplace(HistoryPoints(plan, history_observers));
       if (P > 0) {
         Case lc = LegCase(rc, legs[l]);
         lc.observer_sets.push_back(plan.points);
         MeanSquareCollector collector({plan.ms_a, plan.ms_z, plan.ripple_f, plan.ripple_s},
-                                      plan.capture ? &*plan.capture : nullptr);
+                                      plan.capture ? &*plan.capture : nullptr,
+                                      check != nullptr ? &plan.ms_a_half : nullptr);
         Sink* collect[] = {&collector};
         Summary s;
         RunControl leg_control;
@@ -415,6 +454,7 @@ void RunFlyover(const Case& rc, const RunOptions& options, std::span<ExposureSin
                            " (positions with the hub at waypoint " + std::to_string(l) + "): " + e.what());
         }
         fs.evaluation.evaluation_s += s.evaluation_s;
+        fs.harmonics = std::max(fs.harmonics, s.harmonics_max);
         fs.evaluation.threads = s.threads;
         fs.evaluation.simd_level = s.simd_level;
         fs.evaluation.propagation = s.propagation;
@@ -451,6 +491,19 @@ void RunFlyover(const Case& rc, const RunOptions& options, std::span<ExposureSin
         const auto [who, where] = NameObserver(rc, set, plain, j);
         throw InputError(where + ": " + who + ": expected sound from the flight (the path passes it), found " +
                          "no exposure (unloaded rotors, or no emission from the path reaches it)");
+      }
+    }
+    if (check != nullptr) {
+      // SEL_A of the first K / 2 harmonics: the same steps and overlaps.
+      for (std::size_t j = 0; j < J; ++j) {
+        double energy = 0.0;  // Pa^2 s
+        for (const LegPlan& plan : plans)
+          for (std::size_t c = 0; c < plan.count[j]; ++c) {
+            const std::size_t n = plan.first_n[j] + c;
+            energy += plan.ms_a_half[plan.Index(j, n)] * StepOverlap(plan, j, n).length;
+          }
+        check->half_db.push_back(LevelFromMeanSquare(energy));
+        check->full_db.push_back(exposures[j].sel_a_db);
       }
     }
     fs.exposure_s += SecondsSince(exposure_start);

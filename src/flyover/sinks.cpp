@@ -100,6 +100,9 @@ struct FlyoverHdf5Sink::State final : CoordinateWriter {
   SetShape shape;
   std::vector<std::string> set_names;
   const Case* rotor_case = nullptr;
+  RunOptions options;
+  int harmonics = 0;  // K of the outputs: options.harmonics, or the run's choice (UseHarmonics)
+  std::string harmonics_criterion = "as given";
   explicit State(const std::string& path) : target(path), output(path), check("cannot write " + path, true) {}
 
   hid_t Ok(hid_t result, const std::string& what) const { return check.Check(result, what); }
@@ -135,6 +138,8 @@ FlyoverHdf5Sink::FlyoverHdf5Sink(const std::string& path, const Case& rc, const 
   State& s = *state_;
   s.compression = compression;
   s.rotor_case = &rc;
+  s.options = options;
+  s.harmonics = options.harmonics;
   const Hdf5Handle fapl(s.Ok(H5Pcreate(H5P_FILE_ACCESS), "file properties"), H5Pclose);
   s.Ok(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "file properties");
   s.file = Hdf5Handle(s.Ok(H5Fcreate(s.output.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create"),
@@ -150,11 +155,7 @@ FlyoverHdf5Sink::FlyoverHdf5Sink(const std::string& path, const Case& rc, const 
   if (const std::string propagation = DescribePropagation(rc, options.free_field); !propagation.empty())
     c.WriteStringAttribute(s.file, "propagation", propagation);
   c.WriteDoubleAttribute(s.file, "flight_speed_m_s", {rc.flight->speed});
-  const ModelScope scope = DescribeModelScope(rc, options, options.harmonics);
-  c.WriteStringAttribute(s.file, "observer_frame", scope.observer_frame);
-  c.WriteStringAttribute(s.file, "noise_terms", scope.noise_terms);
-  c.WriteStringAttribute(s.file, "harmonics", scope.harmonics);
-  c.WriteStringAttribute(s.file, "model_scope", scope.Summary());
+  // harmonics and model_scope: at Close, once the run has chosen K.
   // The track: waypoints (waypoint, xyz) and the times the hub passes them.
   const std::vector<Vec3>& w = rc.flight->waypoints;
   const hsize_t n = w.size();
@@ -240,10 +241,21 @@ bool FlyoverHdf5Sink::Close(const ConvergenceSummary& convergence) {
   for (const std::string& n : s.set_names) names += (names.empty() ? "" : ",") + n;
   s.check.WriteStringAttribute(s.file, "observer_sets", names);
   s.check.WriteStringAttribute(s.file, "convergence", convergence.criterion);
+  const ModelScope scope = DescribeModelScope(*s.rotor_case, s.options, s.harmonics);
+  s.check.WriteStringAttribute(s.file, "observer_frame", scope.observer_frame);
+  s.check.WriteStringAttribute(s.file, "noise_terms", scope.noise_terms);
+  s.check.WriteStringAttribute(s.file, "harmonics", scope.harmonics);
+  s.check.WriteStringAttribute(s.file, "model_scope", scope.Summary());
+  s.check.WriteStringAttribute(s.file, "harmonics_sel_a_criterion", s.harmonics_criterion);
   s.CloseSet();
   s.Ok(H5Fflush(s.file, H5F_SCOPE_GLOBAL), "flush");
   s.file.Reset();
   return true;
+}
+
+void FlyoverHdf5Sink::UseHarmonics(int harmonics, const std::string& criterion) {
+  state_->harmonics = harmonics;
+  state_->harmonics_criterion = criterion;
 }
 
 void FlyoverHdf5Sink::Finish(const ConvergenceSummary& convergence) {

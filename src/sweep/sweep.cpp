@@ -320,7 +320,11 @@ int RunSweep(const SweepRequest& request) {
         FlyoverHdf5Sink writer(files[i], rc, args.options, history, args.compression);
         ExposureSink* sinks[] = {&writer};
         FlyoverSummary summary;
-        RunFlyover(rc, args.options, sinks, &summary, {}, FlyoverOptions{});
+        FlyoverOptions flyover;
+        flyover.settle_sel_a = args.settle_flyover_harmonics;
+        RunFlyover(rc, args.options, sinks, &summary, {}, flyover);
+        for (const std::string& w : summary.warnings)
+          std::fprintf(stderr, "heron: warning: case %s: %s\n", cases[i].name.c_str(), w.c_str());
         c = summary.evaluation.convergence;
         n = summary.observers;
       } else {

@@ -22,6 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kSmall = fs::path(HERON_SOURCE_DIR) / "tests" / "data" / "flyover" / "h34-flyover-small.toml";
+// SEL_A needs 20 harmonics here (the file says why).
+const fs::path kFastNear = fs::path(HERON_SOURCE_DIR) / "tests" / "data" / "flyover" / "h34-fast-near.toml";
 
 class FlyoverCli : public ::testing::Test {
  protected:
@@ -132,8 +134,12 @@ std::vector<double> Fields(const std::string& line) {
 
 TEST_F(FlyoverCli, HistoryHasThePinnedHeaderAndTheStepsTheExposureWasComputedFrom) {
   // Observer 1 is a listed point (evaluated per observer and time), 114 the
-  // grid point at (0, 0, 0) (served by the hub-relative map).
-  ASSERT_EQ(Heron("run '" + kSmall.string() + "' --csv out.csv --history history.csv --observer 114,1"), 0) << err_;
+  // grid point at (0, 0, 0) (served by the hub-relative map). The header
+  // pinned is K = 10's: --harmonics 10 keeps K as given (without it the run
+  // chooses K for SEL_A, 20 here).
+  ASSERT_EQ(Heron("run '" + kSmall.string() + "' --harmonics 10 --csv out.csv --history history.csv --observer 114,1"),
+            0)
+      << err_;
   const std::vector<std::string> lines = Lines("history.csv");
   ASSERT_GT(lines.size(), 2u);
   std::string header = "observer,t_s,t_end_s,dt_s,hub_x_m,hub_y_m,hub_z_m,la_db,las_db,laf_db";
@@ -177,6 +183,78 @@ TEST_F(FlyoverCli, HistoryHasThePinnedHeaderAndTheStepsTheExposureWasComputedFro
     EXPECT_EQ(laf_max, metrics[7]) << "max LAF = LAFmax";
   }
   EXPECT_EQ(rows_seen + 1, lines.size()) << "only the requested observers";
+}
+
+// SEL_A column of a flyover CSV.
+std::vector<double> SelA(const std::vector<std::string>& lines) {
+  std::vector<double> sel_a;
+  for (std::size_t i = 1; i < lines.size(); ++i) sel_a.push_back(Fields(lines[i]).at(4));
+  return sel_a;
+}
+
+std::string RootAttribute(const fs::path& path, const char* name) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) return "(no file)";
+  char text[1024] = "";
+  hsize_t dims = 0;
+  H5T_class_t type_class;
+  size_t size = 0;
+  std::string value = "(no attribute)";
+  if (H5LTget_attribute_info(file, "/", name, &dims, &type_class, &size) >= 0 && size < sizeof text &&
+      H5LTget_attribute_string(file, "/", name, text) >= 0)
+    value = text;
+  H5Fclose(file);
+  return value;
+}
+
+TEST_F(FlyoverCli, WithoutHarmonicsTheRunRaisesKUntilSelASettles) {
+  // At K = 10 SEL_A is short by more than 0.01 dB (0.35 dB at the point 15 m
+  // off the track level with the hub); the default run settles at K = 20
+  // (harmonics 21..40 add 1e-4 dB) and its SEL_A is within 0.01 dB (the
+  // criterion) of a run at 160 harmonics at every observer.
+  ASSERT_EQ(Heron("run '" + kFastNear.string() + "' --csv k10.csv --harmonics 10"), 0) << err_;
+  ASSERT_EQ(Heron("run '" + kFastNear.string() + "' --csv k160.csv --harmonics 160"), 0) << err_;
+  ASSERT_EQ(Heron("run '" + kFastNear.string() + "' --csv default.csv -o default.h5 --history h.csv --observer 1"),
+            0)
+      << err_;
+  EXPECT_NE(err_.find("; K = 40 harmonics, SEL_A settled at K = 20 (within 0.01 dB of K = 40: largest change "),
+            std::string::npos)
+      << err_;
+  EXPECT_NE(err_.find("evaluated at K = 20, 40)"), std::string::npos) << err_;
+  EXPECT_EQ(err_.find("warning"), std::string::npos) << err_;
+  const std::vector<double> k10 = SelA(Lines("k10.csv")), k160 = SelA(Lines("k160.csv")),
+                            settled = SelA(Lines("default.csv"));
+  ASSERT_EQ(k10.size(), 3u);
+  ASSERT_EQ(settled.size(), 3u);
+  ASSERT_EQ(k160.size(), 3u);
+  double short_at_10 = 0.0;
+  for (std::size_t j = 0; j < 3; ++j) {
+    short_at_10 = std::max(short_at_10, k160[j] - k10[j]);
+    EXPECT_NEAR(settled[j], k160[j], 0.01) << "observer " << j + 1;
+  }
+  EXPECT_GT(short_at_10, 0.01) << "K = 10 cuts SEL_A here";
+  EXPECT_EQ(RootAttribute(dir_ / "work" / "default.h5", "harmonics"), "1..40");
+  EXPECT_EQ(RootAttribute(dir_ / "work" / "default.h5", "harmonics_sel_a_criterion").rfind(
+                "SEL_A settled at K = 20 (within 0.01 dB of K = 40: largest change ", 0),
+            0u);
+  // The history is the chosen evaluation's: 40 harmonics per step.
+  const std::vector<std::string> history = Lines("h.csv");
+  ASSERT_GT(history.size(), 1u);
+  EXPECT_NE(history[0].find(",l40_db,f40_hz"), std::string::npos);
+  EXPECT_EQ(history[0].find("l41_db"), std::string::npos);
+}
+
+TEST_F(FlyoverCli, TheSmallCaseSettlesAtTenAndAGivenKIsUsedAsGiven) {
+  ASSERT_EQ(Heron("run '" + kSmall.string() + "' --csv default.csv"), 0) << err_;
+  EXPECT_NE(err_.find("; K = 20 harmonics, SEL_A settled at K = 10 (within 0.01 dB of K = 20"), std::string::npos)
+      << err_;
+  EXPECT_NE(err_.find("evaluated at K = 20)"), std::string::npos) << err_;
+  ASSERT_EQ(Heron("run '" + kSmall.string() + "' --harmonics 10 -o given.h5"), 0) << err_;
+  EXPECT_NE(err_.find("; K = 10 harmonics, as given"), std::string::npos) << err_;
+  EXPECT_EQ(RootAttribute(dir_ / "work" / "given.h5", "harmonics"), "1..10");
+  EXPECT_EQ(RootAttribute(dir_ / "work" / "given.h5", "harmonics_sel_a_criterion"), "as given");
+  ASSERT_EQ(Heron("run '" + kFastNear.string() + "' --harmonics 12 --csv given.csv"), 0) << err_;
+  EXPECT_NE(err_.find("; K = 12 harmonics, as given"), std::string::npos) << err_;
 }
 
 TEST_F(FlyoverCli, HistoryAndWavRefuseBadObserversAndNonFlyoverCasesWritingNothing) {

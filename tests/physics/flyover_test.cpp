@@ -1,7 +1,8 @@
 // The flyover run's hub-relative map against evaluating every observer and
 // time on its own, the map on a leg along Y against the same flight turned
 // from X, thread independence, the reception time step's effect, and legs
-// with their own rotor states.
+// with their own rotor states; the harmonic count a flyover chooses for
+// SEL_A (FlyoverOptions::settle_sel_a).
 
 #include "heron/flyover/flyover.hpp"
 
@@ -25,6 +26,8 @@ namespace heron {
 namespace {
 
 const std::string kSmall = std::string(HERON_SOURCE_DIR) + "/tests/data/flyover/h34-flyover-small.toml";
+// A case whose SEL_A needs 20 harmonics (the file says why).
+const std::string kFastNear = std::string(HERON_SOURCE_DIR) + "/tests/data/flyover/h34-fast-near.toml";
 
 // Keeps every set's exposures.
 class Keep final : public ExposureSink {
@@ -299,6 +302,79 @@ TEST(FlyoverOutputs, ASinkThatFailsAtTheEndCommitsNoOtherOutput) {
   }
   EXPECT_TRUE(fs::is_empty(dir)) << "no output committed, no temporary file left";
   fs::remove_all(dir);
+}
+
+// Settling: SEL_A at 10 harmonics is short of the settled value by far more
+// than 0.01 dB on the fast rotor near its plane; the run evaluates at 20 and
+// 40 and settles at K = 20, and its outputs are those of an explicit run at
+// K = 40 bit for bit (the same evaluation).
+TEST(FlyoverHarmonics, TheFastRotorSettlesAtTwentyAndGivesTheOutputsOfForty) {
+  const Case rc = ReadConfig(kFastNear);
+  FlyoverOptions settle;
+  settle.settle_sel_a = true;
+  FlyoverSummary s;
+  const auto settled = Fly(rc, 2, settle, &s);
+  EXPECT_EQ(s.harmonics, 40);
+  EXPECT_EQ(s.settled_harmonics, 20);
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_LT(s.sel_a_change_db, 0.01);
+  EXPECT_NE(s.harmonics_criterion.find("SEL_A settled at K = 20 (within 0.01 dB of K = 40"), std::string::npos)
+      << s.harmonics_criterion;
+  EXPECT_NE(s.harmonics_criterion.find("evaluated at K = 20, 40)"), std::string::npos) << s.harmonics_criterion;
+  EXPECT_NE(s.BriefReport().find("K = 40 harmonics, SEL_A settled at K = 20"), std::string::npos) << s.BriefReport();
+
+  RunOptions options;
+  options.threads = 2;
+  Keep at10, at40;
+  ExposureSink* sinks10[] = {&at10};
+  ExposureSink* sinks40[] = {&at40};
+  FlyoverSummary given;
+  RunFlyover(rc, options, sinks10, &given, {}, {});
+  EXPECT_EQ(given.harmonics, 10);
+  EXPECT_EQ(given.harmonics_criterion, "as given");
+  options.harmonics = 40;
+  RunFlyover(rc, options, sinks40, &given, {}, {});
+  ASSERT_EQ(settled.size(), 1u);
+  ASSERT_EQ(settled[0].size(), 3u);
+  for (std::size_t j = 0; j < 3; ++j) {
+    EXPECT_EQ(settled[0][j].sel_a_db, at40.sets[0][j].sel_a_db) << j;
+    EXPECT_EQ(settled[0][j].lafmax_db, at40.sets[0][j].lafmax_db) << j;
+  }
+  // The point 15 m off the track level with the hub: 0.35 dB short at K = 10.
+  EXPECT_GT(settled[0][0].sel_a_db - at10.sets[0][0].sel_a_db, 0.1);
+}
+
+// The cap: with at most 20 harmonics the fast rotor's SEL_A has not settled
+// (harmonics 11..20 add 0.35 dB); the outputs are K = 20's, with a warning
+// naming the change and the observer.
+TEST(FlyoverHarmonics, TheCapWarnsWhenSelAHasNotSettled) {
+  const Case rc = ReadConfig(kFastNear);
+  FlyoverOptions capped;
+  capped.settle_sel_a = true;
+  capped.settle_max_harmonics = 20;
+  FlyoverSummary s;
+  Fly(rc, 2, capped, &s);
+  EXPECT_EQ(s.harmonics, 20);
+  EXPECT_EQ(s.settled_harmonics, 0);
+  EXPECT_GT(s.sel_a_change_db, 0.1);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0].rfind("SEL_A did not settle within 0.01 dB by K = 20 (largest change 0.3", 0), 0u)
+      << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find(" dB at observer 1)"), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.harmonics_criterion.find("SEL_A NOT settled at K = 10"), std::string::npos) << s.harmonics_criterion;
+}
+
+// The H-34 at its own 217 rpm on the small case settles at K = 10: one
+// evaluation, at 20.
+TEST(FlyoverHarmonics, TheSmallCaseSettlesAtTen) {
+  const Case rc = ReadConfig(kSmall);
+  FlyoverOptions settle;
+  settle.settle_sel_a = true;
+  FlyoverSummary s;
+  Fly(rc, 2, settle, &s);
+  EXPECT_EQ(s.settled_harmonics, 10);
+  EXPECT_EQ(s.harmonics, 20);
+  EXPECT_NE(s.harmonics_criterion.find("evaluated at K = 20)"), std::string::npos) << s.harmonics_criterion;
 }
 
 }  // namespace

@@ -52,6 +52,10 @@ class ExposureSink {
   // true when done (Finish then only commits); RunFlyover closes every
   // sink, history sinks included, before any commits.
   virtual bool Close(const ConvergenceSummary& /*convergence*/) { return false; }
+  // Before Close, when the run chose K (FlyoverOptions::settle_sel_a): the
+  // harmonics every output holds and how they were chosen
+  // (FlyoverSummary::harmonics_criterion).
+  virtual void UseHarmonics(int /*harmonics*/, const std::string& /*criterion*/) {}
   virtual void Finish(const ConvergenceSummary& convergence) = 0;
 };
 
@@ -66,6 +70,21 @@ struct FlyoverOptions {
   // Observers whose step-by-step histories go to history sinks
   // (heron/flyover/history.hpp); committed with the other outputs.
   HistoryRequest history;
+  // Exact mode: instead of RunOptions::harmonics (K0), evaluate at K = 2 K0,
+  // 4 K0, ... up to 160 until SEL_A at every fixed observer changes by less
+  // than 0.01 dB when harmonics K/2+1..K are added; the outputs are those of
+  // that K (src/flyover/harmonic_count.hpp). `heron run` sets it when
+  // --harmonics is not given.
+  bool settle_sel_a = false;
+  // The largest K settle_sel_a evaluates (the cap; there is always one
+  // evaluation, at 2 K0). The evaluation's cost grows about as K^2 (the
+  // samples per revolution follow K, and so does the work per sample; the
+  // H-34 grass flyover: 3.8x from K = 10 to 20, 2.7x from 20 to 40). For the
+  // H-34's 14.5 Hz blade passage 160 harmonics reach 2.3 kHz, near the
+  // A-weighting's maximum (2.5 kHz; above it the weighting only falls); a
+  // rotor with a blade passage above 70 Hz passes 11.2 kHz, where it has
+  // fallen by 4 dB.
+  int settle_max_harmonics = 160;
 };
 
 struct FlyoverSummary {
@@ -79,6 +98,17 @@ struct FlyoverSummary {
   double min_time_step_s = 0.0, max_time_step_s = 0.0;
   double exposure_s = 0.0;       // time weighting and sums
   double total_s = 0.0;
+  int harmonics = 0;             // K of every output (harmonics 1..K)
+  // With settle_sel_a: the K at which SEL_A settled (harmonics K+1..2K, all
+  // in the outputs, add less than 0.01 dB at every observer); 0 when it did
+  // not by the cap, or when K was given.
+  int settled_harmonics = 0;
+  // How K was chosen: "as given" (RunOptions::harmonics), or with
+  // settle_sel_a "SEL_A settled at K = 10 (within 0.01 dB of K = 20: largest
+  // change 0.0001 dB, at observer 5631; evaluated at K = 20)".
+  std::string harmonics_criterion = "as given";
+  double sel_a_change_db = 0.0;  // with settle_sel_a: that largest change, dB
+  std::vector<std::string> warnings;  // e.g. SEL_A not settled by the largest K
 
   std::string BriefReport() const;
 };
@@ -137,6 +167,7 @@ class FlyoverHdf5Sink final : public ExposureSink {
   void BeginSet(const ObserverSet& set, bool plain) override;
   void WriteBlock(const ExposureBlock& block) override;
   bool Close(const ConvergenceSummary& convergence) override;
+  void UseHarmonics(int harmonics, const std::string& criterion) override;
   void Finish(const ConvergenceSummary& convergence) override;
 
  private:

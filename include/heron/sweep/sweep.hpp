@@ -36,6 +36,9 @@ struct SweepRequest {
   int compression = kDefaultHdf5Compression;  // deflate level of the HDF5 output, 0 = none
   std::string history;                        // the command line, for the file's history attribute
   const Processes* processes = nullptr;       // the processes sharing the cases; null: this one alone
+  // Flyover cases: K chosen for SEL_A as `heron run` chooses it without
+  // --harmonics (FlyoverOptions::settle_sel_a); false: options.harmonics.
+  bool settle_flyover_harmonics = false;
 };
 
 // Runs the sweep on `request.processes` (every one of them calls it alike);

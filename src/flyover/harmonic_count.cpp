@@ -1,0 +1,140 @@
+// RunFlyover without a given K (flyover/harmonic_count.hpp): evaluations at
+// K = 2 K0, 4 K0, ... into held sinks; the first whose SEL_A has settled (or
+// the cap's) goes to the run's sinks, with the same all-or-nothing close as
+// RunFlyoverEvaluation's.
+
+#include "flyover/harmonic_count.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "heron/flyover/history.hpp"
+
+namespace heron {
+namespace {
+
+// What an evaluation hands its exposure sinks: one block per set.
+class HeldExposures final : public ExposureSink {
+ public:
+  void BeginSet(const ObserverSet& set, bool plain) override { sets_.push_back({set, plain, 0, 0, {}, {}}); }
+  void WriteBlock(const ExposureBlock& block) override {
+    Held& h = sets_.back();
+    h.first = block.first;
+    h.run_first = block.run_first;
+    h.positions.assign(block.positions.begin(), block.positions.end());
+    h.exposures.assign(block.exposures.begin(), block.exposures.end());
+  }
+  void Finish(const ConvergenceSummary&) override {}
+  void Replay(ExposureSink& sink) const {
+    for (const Held& h : sets_) {
+      sink.BeginSet(h.set, h.plain);
+      sink.WriteBlock(ExposureBlock{h.set, h.plain, h.first, h.run_first, h.positions, h.exposures});
+    }
+  }
+
+ private:
+  struct Held {
+    ObserverSet set;
+    bool plain = false;
+    std::size_t first = 0, run_first = 0;
+    std::vector<Vec3> positions;
+    std::vector<Exposure> exposures;
+  };
+  std::vector<Held> sets_;
+};
+
+class HeldHistories final : public HistorySink {
+ public:
+  void Write(const ObserverHistory& history) override { histories_.push_back(history); }
+  void Finish() override {}
+  void Replay(HistorySink& sink) const {
+    for (const ObserverHistory& h : histories_) sink.Write(h);
+  }
+
+ private:
+  std::vector<ObserverHistory> histories_;
+};
+
+std::string FormatDb(double db) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", db);
+  return text;
+}
+
+}  // namespace
+
+void RunFlyoverSettlingSelA(const Case& rc, const RunOptions& options, std::span<ExposureSink* const> sinks,
+                            FlyoverSummary* summary, const RunControl& control, const FlyoverOptions& flyover) {
+  RunOptions at = options;
+  FlyoverSummary fs;
+  double evaluation_s = 0.0, exposure_s = 0.0, total_s = 0.0;
+  std::string tried;
+  HeldExposures held;
+  HeldHistories held_histories;
+  double change = 0.0;
+  std::size_t worst = 0;  // run-wide observer number, 1-based
+  for (int K = 2 * options.harmonics;; K *= 2) {
+    at.harmonics = K;
+    held = HeldExposures();
+    held_histories = HeldHistories();
+    FlyoverOptions trial = flyover;
+    trial.settle_sel_a = false;
+    trial.history.sinks = {&held_histories};
+    ExposureSink* trial_sinks[] = {&held};
+    SelAHalves check;
+    RunFlyoverEvaluation(rc, at, trial_sinks, &fs, control, trial, &check);
+    evaluation_s += fs.evaluation.evaluation_s;
+    exposure_s += fs.exposure_s;
+    total_s += fs.total_s;
+    tried += (tried.empty() ? "" : ", ") + std::to_string(K);
+    // The largest change over the fixed observers (the first of equal ones).
+    change = 0.0;
+    worst = 0;
+    for (std::size_t j = 0; j < check.full_db.size(); ++j) {
+      const double d = std::abs(check.full_db[j] - check.half_db[j]);
+      if (worst == 0 || d > change) {
+        change = d;
+        worst = j + 1;
+      }
+    }
+    const bool settled = change < kSelASettledDb;
+    if (settled || 2 * K > flyover.settle_max_harmonics) {
+      fs.settled_harmonics = settled ? K / 2 : 0;
+      fs.harmonics_criterion = std::string(settled ? "SEL_A settled at K = " : "SEL_A NOT settled at K = ") +
+                               std::to_string(K / 2) + " (within 0.01 dB of K = " + std::to_string(K) +
+                               ": largest change " + FormatDb(change) + " dB, at observer " + std::to_string(worst) +
+                               "; evaluated at K = " + tried + ")";
+      if (!settled) {
+        fs.warnings.push_back("SEL_A did not settle within 0.01 dB by K = " + std::to_string(K) +
+                              " (largest change " + FormatDb(change) + " dB at observer " + std::to_string(worst) +
+                              "); the outputs hold harmonics 1.." + std::to_string(K) +
+                              " (give --harmonics to choose K)");
+      }
+      break;
+    }
+  }
+  fs.sel_a_change_db = change;
+  fs.evaluation.evaluation_s = evaluation_s;
+  fs.exposure_s = exposure_s;
+  // The chosen evaluation to the run's sinks, all or nothing as
+  // RunFlyoverEvaluation closes them.
+  for (ExposureSink* sink : sinks) held.Replay(*sink);
+  for (HistorySink* sink : flyover.history.sinks) held_histories.Replay(*sink);
+  for (ExposureSink* sink : sinks) sink->UseHarmonics(fs.harmonics, fs.harmonics_criterion);
+  const ConvergenceSummary& convergence = fs.evaluation.convergence;
+  std::vector<ExposureSink*> closed, whole;
+  for (ExposureSink* sink : sinks) (sink->Close(convergence) ? closed : whole).push_back(sink);
+  std::vector<HistorySink*> closed_histories, whole_histories;
+  for (HistorySink* sink : flyover.history.sinks)
+    (sink->Close() ? closed_histories : whole_histories).push_back(sink);
+  for (ExposureSink* sink : whole) sink->Finish(convergence);
+  for (HistorySink* sink : whole_histories) sink->Finish();
+  for (ExposureSink* sink : closed) sink->Finish(convergence);
+  for (HistorySink* sink : closed_histories) sink->Finish();
+  fs.total_s = total_s;
+  if (summary != nullptr) *summary = fs;
+}
+
+}  // namespace heron
