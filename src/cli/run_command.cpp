@@ -198,6 +198,7 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
     mpi::RunRequest request{args.case_path, args.hdf5_path, args.csv_path, args.report, args.options, history,
                             args.schedule == "static" ? mpi::Schedule::kStatic : mpi::Schedule::kDynamic,
                             args.compression};
+    request.settle_flyover_harmonics = !args.harmonics_given;
     const mpi::RunResult result = mpi::RunDistributed(request);
     if (result.failure.code != 0) {
       if (result.root) std::cerr << "heron: error: " << result.failure.message << "\n";

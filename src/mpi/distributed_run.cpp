@@ -361,6 +361,9 @@ class RootExposureSink final : public ExposureSink {
   void WriteBlock(const ExposureBlock& block) override {
     OnRoot(comm_, inner_, timings_, [&](auto& inner) { inner.WriteBlock(block); });
   }
+  void UseHarmonics(int harmonics, const std::string& criterion) override {
+    if (inner_) inner_->UseHarmonics(harmonics, criterion);
+  }
   void Finish(const ConvergenceSummary& convergence) override {
     OnRoot(comm_, inner_, timings_, [&](auto& inner) { inner.Finish(convergence); });
     inner_.reset();
@@ -402,7 +405,10 @@ RunResult RunFlyoverOnRanks(MPI_Comm comm, const RunRequest& req, const Case& rc
       for (const auto& s : sinks) pointers.push_back(s.get());
       RunControl control;
       control.scheduler = scheduler.get();
-      RunFlyover(rc, req.options, pointers, &summary, control);
+      // Every rank holds every value, so every rank settles K alike.
+      FlyoverOptions flyover;
+      flyover.settle_sel_a = req.settle_flyover_harmonics;
+      RunFlyover(rc, req.options, pointers, &summary, control, flyover);
     });
     // As in RunDistributed: every rank failed alike; the destructors remove
     // the temporary files.
@@ -411,6 +417,7 @@ RunResult RunFlyoverOnRanks(MPI_Comm comm, const RunRequest& req, const Case& rc
   result.summary = summary.evaluation;
   const RankShares r = ReduceShares(comm, timings);
   if (rank == 0) {
+    for (const std::string& w : summary.warnings) std::fprintf(stderr, "heron: warning: %s\n", w.c_str());
     summary.total_s = Now() - start;
     char line[512];
     std::snprintf(line, sizeof line,

@@ -70,6 +70,9 @@ struct RunRequest {
   std::string history;
   Schedule schedule = Schedule::kDynamic;
   int compression = kDefaultHdf5Compression;  // deflate level of the HDF5 output, 0 = none
+  // A flyover case: K chosen for SEL_A (FlyoverOptions::settle_sel_a), as
+  // one process chooses it without --harmonics.
+  bool settle_flyover_harmonics = false;
 };
 
 struct RunResult {
