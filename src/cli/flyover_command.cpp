@@ -1,6 +1,7 @@
 #include "cli/flyover_command.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -54,8 +55,15 @@ int RunFlyoverCommand(RunArguments& args, const Case& rotor_case, const std::str
   }
   std::vector<ExposureSink*> sinks;
   for (const auto& sink : owned) sinks.push_back(sink.get());
+  // For tests and scripts: the chunk of the stream (outputs do not depend on it).
+  if (const char* chunk = std::getenv("HERON_FLYOVER_CHUNK_POINTS"); chunk != nullptr && *chunk != '\0')
+    flyover.chunk_points = std::strtoull(chunk, nullptr, 10);
+  Progress progress(!args.quiet);
+  RunControl control;
+  control.progress = [&](std::size_t done, std::size_t total) { progress.Update(done, total); };
   FlyoverSummary summary;
-  RunFlyover(rotor_case, args.options, sinks, &summary, {}, flyover);
+  RunFlyover(rotor_case, args.options, sinks, &summary, control, flyover);
+  progress.Done();
   summary.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   PrintEpilogue(default_output ? args.hdf5_path : "", args.options.as_printed, summary.BriefReport(),
                 summary.evaluation.convergence.criterion);

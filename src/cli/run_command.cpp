@@ -2,8 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -23,38 +26,76 @@
 namespace heron::cli {
 namespace {
 
-// Progress on stderr for long runs: observers done, rate, time left. Silent
-// when stderr is not a terminal, with --quiet, and for the first two seconds.
-class Progress {
- public:
-  Progress(bool enabled) : enabled_(enabled && ::isatty(STDERR_FILENO)), start_(Clock::now()) {}
-  void Update(std::size_t done, std::size_t total) {
-    if (!enabled_) return;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+// "1 min 40 s", "12 s", "2 h 5 min".
+std::string Duration(double seconds, bool coarse) {
+  const long s = std::lround(std::max(0.0, seconds));
+  if (s < 60) return std::to_string(s) + " s";
+  if (s < 3600) {
+    if (coarse && s >= 120) return std::to_string((s + 30) / 60) + " min";
+    return std::to_string(s / 60) + " min " + std::to_string(s % 60) + " s";
+  }
+  const long m = (s + (coarse ? 30 : 0)) / 60;
+  return std::to_string(m / 60) + " h " + std::to_string(m % 60) + " min";
+}
+
+// 12345678 -> "12,345,678".
+std::string Grouped(std::size_t n) {
+  std::string digits = std::to_string(n), text;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) text += ',';
+    text += digits[i];
+  }
+  return text;
+}
+
+}  // namespace
+
+double ProgressIntervalSeconds() {
+  const char* text = std::getenv("HERON_PROGRESS_INTERVAL_S");
+  if (text == nullptr || *text == '\0') return kProgressIntervalS;
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(value >= 0.0) || !std::isfinite(value)) return kProgressIntervalS;
+  return value;
+}
+
+Progress::Progress(bool enabled)
+    : enabled_(enabled), terminal_(::isatty(STDERR_FILENO) != 0), interval_s_(ProgressIntervalSeconds()),
+      start_(Clock::now()) {}
+
+void Progress::Update(std::size_t done, std::size_t total) {
+  if (!enabled_ || total == 0) return;
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+  const double rate = elapsed > 0 ? done / elapsed : 0.0;
+  if (terminal_) {
     if (elapsed < 2.0 || elapsed - last_ < 0.2) return;
     last_ = elapsed;
     shown_ = true;
-    const double rate = done / elapsed;
     const double left = rate > 0 ? (total - done) / rate : 0.0;
     const int width = 30;
     const int filled = static_cast<int>(width * static_cast<double>(done) / total);
     std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu observers, %.0f/s, %.0f s left ", filled,
                  "##############################", width - filled, "", done, total, rate, left);
     std::fflush(stderr);
+    return;
   }
-  void Done() {
-    if (shown_) std::fputs("\r\033[K", stderr);
-  }
+  // Not a terminal (a log, a batch job): a line every interval.
+  if (lines_ > 0 && elapsed - last_ < interval_s_) return;
+  if (lines_ == 0 && elapsed < interval_s_) return;
+  last_ = elapsed;
+  ++lines_;
+  std::string line = "heron: progress: " + Grouped(done) + " of " + Grouped(total) + " observers (" +
+                     std::to_string(100 * done / total) + " %), " +
+                     Duration(elapsed, false) + " elapsed";
+  if (done > 0 && done < total) line += ", about " + Duration((total - done) / rate, true) + " left";
+  line += "\n";
+  std::fputs(line.c_str(), stderr);
+  std::fflush(stderr);
+}
 
- private:
-  using Clock = std::chrono::steady_clock;
-  bool enabled_;
-  Clock::time_point start_;
-  double last_ = 0.0;
-  bool shown_ = false;
-};
-
-}  // namespace
+void Progress::Done() {
+  if (terminal_ && shown_) std::fputs("\r\033[K", stderr);
+}
 
 void AddEvaluationOptions(CLI::App& command, std::string& mode, RunOptions& options, int& compression) {
   command.add_option("--mode", mode, "exact (default) or heron1 (the 1969 algorithm)")
@@ -82,8 +123,8 @@ void AddEvaluationOptions(CLI::App& command, std::string& mode, RunOptions& opti
 
 void AddQuietOption(CLI::App& command, bool& quiet) {
   command.add_flag("-q,--quiet", quiet,
-                   "quiet: on stderr only warnings, errors and the closing summary (no progress bar, no "
-                   "line per case)");
+                   "quiet: on stderr only warnings, errors and the closing summary (no progress bar or "
+                   "progress lines, no line per case)");
 }
 
 void AddRunOptions(CLI::App& run, RunArguments& args) {

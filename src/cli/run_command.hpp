@@ -2,6 +2,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,31 @@ void AddEvaluationOptions(CLI::App& command, std::string& mode, RunOptions& opti
 void AddQuietOption(CLI::App& command, bool& quiet);
 
 void AddRunOptions(CLI::App& run, RunArguments& args);
+
+// Progress on stderr for long runs (snapshot and flyover): on a terminal a
+// bar (observers done, rate, time left) after the first two seconds; else a
+// line every ProgressIntervalSeconds(),
+//   heron: progress: 12,345,678 of 100,000,000 observers (12 %), 1 min 40 s elapsed, about 12 min left
+// Nothing when disabled (--quiet).
+inline constexpr double kProgressIntervalS = 10.0;
+// kProgressIntervalS, or HERON_PROGRESS_INTERVAL_S (seconds >= 0; for tests
+// and scripts, 0: a line after every block).
+double ProgressIntervalSeconds();
+class Progress {
+ public:
+  explicit Progress(bool enabled);
+  void Update(std::size_t done, std::size_t total);
+  void Done();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool enabled_, terminal_;
+  double interval_s_;
+  Clock::time_point start_;
+  double last_ = 0.0;
+  std::size_t lines_ = 0;
+  bool shown_ = false;
+};
 
 // Runs the case (over MPI when built with it and started on more than one
 // rank) and prints the summary; returns the exit status. Throws InputError

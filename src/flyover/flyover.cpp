@@ -15,10 +15,18 @@
 // spheres, climbing legs) every observer's hub-relative points are
 // evaluated on their own: no interpolation either, at a cost of the number
 // of steps times the observers.
+//
+// A set streams: every leg's step and map (Frame) are fixed over the whole
+// set, then its observers go in chunks of whole grid rows (ChunkStep), each
+// with its part of the map (ChunkPlan: the map's rows the chunk's observers
+// read, the same points with the same coordinates), its evaluation and its
+// exposures, handed to the sinks as one block; memory stays bounded by the
+// chunk and the outputs are those of one chunk, bit for bit.
 
 #include "heron/flyover/flyover.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -110,6 +118,12 @@ struct LegPlan {
   int axis = 0, sign = 1;
   long q = 1, m_min = 0;
   std::size_t width = 0, nx = 0;
+  double spacing = 0.0;  // d, m
+  // The chunk's part of the map (ChunkPlan): its first grid row, and on a
+  // leg along Y the first lattice row it holds and how many of its points
+  // the previous chunk evaluated (kept from it, the first ones).
+  std::size_t row0 = 0, kept = 0;
+  long band_lo = 0;
   // Per observer: the accepted steps [first_n, first_n + count), and (per
   // observer evaluation) where its points start.
   std::vector<std::size_t> first_n, count, offset;
@@ -126,8 +140,8 @@ struct LegPlan {
   std::size_t Index(std::size_t j, std::size_t n) const {
     if (!mapped) return offset[j] + (n - first_n[j]);
     const std::size_t row = j / nx, column = j % nx;
-    const long along = axis == 0 ? static_cast<long>(column) : static_cast<long>(row);
-    const std::size_t m = static_cast<std::size_t>(q * along - sign * static_cast<long>(n) - m_min);
+    const long along = axis == 0 ? static_cast<long>(column) : static_cast<long>(row0 + row);
+    const std::size_t m = static_cast<std::size_t>(q * along - sign * static_cast<long>(n) - m_min - band_lo);
     return axis == 0 ? row * width + m : m * nx + column;
   }
 };
@@ -142,15 +156,41 @@ struct Overlap {
   double length = 0.0;
   double end = 0.0;
 };
-Overlap StepOverlap(const LegPlan& plan, std::size_t j, std::size_t n) {
+Overlap StepOverlap(const LegPlan& plan, double t_first, double t_last, std::size_t n) {
   const double t = plan.ReceptionTime(n);
-  const double begin = std::max(t - 0.5 * plan.dt, plan.t_first[j]);
-  const double end = std::min(t + 0.5 * plan.dt, plan.t_last[j]);
+  const double begin = std::max(t - 0.5 * plan.dt, t_first);
+  const double end = std::min(t + 0.5 * plan.dt, t_last);
   return {std::max(0.0, end - begin), end};
 }
+Overlap StepOverlap(const LegPlan& plan, std::size_t j, std::size_t n) {
+  return StepOverlap(plan, plan.t_first[j], plan.t_last[j], n);
+}
 
-LegPlan Plan(const Case& rc, const ObserverSet& set, const std::vector<Vec3>& positions, const FlightLeg& leg,
-             bool last, const FlyoverOptions& options, bool allow_map) {
+// The accepted steps of an observer at x: the one run [first, first +
+// count) of steps overlapping its window [t_first, t_last].
+struct Accepted {
+  double t_first = 0.0, t_last = 0.0;
+  std::size_t first = 0, count = 0;
+};
+Accepted AcceptedSteps(const LegPlan& plan, const Vec3& x, double c0) {
+  const FlightLeg& leg = *plan.leg;
+  Accepted a;
+  a.t_first = leg.t_start + Distance(x, leg.start) / c0;
+  a.t_last = leg.t_end + Distance(x, leg.end) / c0;
+  std::size_t n = 0;
+  while (n < plan.steps && StepOverlap(plan, a.t_first, a.t_last, n).length <= 0.0) ++n;
+  a.first = n;
+  while (n < plan.steps && StepOverlap(plan, a.t_first, a.t_last, n).length > 0.0) ++n;
+  a.count = n - a.first;
+  return a;
+}
+
+// What one leg needs of the whole set, before the set is cut into chunks:
+// the reception step, the steps, and on a leg along a grid axis the map's
+// lattice (every chunk reads the same map). Throws when the points of a leg
+// evaluated per observer would exceed the limit of a set.
+LegPlan Frame(const Case& rc, const ObserverSet& set, const FlightLeg& leg, bool last, const FlyoverOptions& options,
+              bool allow_map) {
   LegPlan plan;
   plan.leg = &leg;
   plan.last = last;
@@ -172,38 +212,20 @@ LegPlan Plan(const Case& rc, const ObserverSet& set, const std::vector<Vec3>& po
     plan.q = std::max<long>(1, static_cast<long>(std::ceil(d / (speed * options.max_time_step_s) - 1e-9)));
     plan.dt = d / (static_cast<double>(plan.q) * speed);
     plan.sign = leg.velocity[plan.axis] > 0 ? 1 : -1;
+    plan.spacing = d;
   } else {
     plan.dt = options.max_time_step_s;
   }
   // Reception ends by t_end + the longest propagation time from the leg.
+  const std::size_t J = set.size();
   double reach = 0.0;
-  for (const Vec3& x : positions) reach = std::max({reach, Distance(x, leg.start), Distance(x, leg.end)});
+  for (std::size_t j = 0; j < J; ++j) {
+    const Vec3 x = set.Position(j);
+    reach = std::max({reach, Distance(x, leg.start), Distance(x, leg.end)});
+  }
   const double c0 = rc.c0;
   const double last_reception = (leg.t_end - leg.t_start) + reach / (c0 - speed);
   plan.steps = static_cast<std::size_t>(std::ceil(last_reception / plan.dt)) + 2;
-
-  const std::size_t J = positions.size();
-  plan.first_n.assign(J, 0);
-  plan.count.assign(J, 0);
-  plan.t_first.assign(J, 0.0);
-  plan.t_last.assign(J, 0.0);
-  // The accepted steps of each observer: one run of steps overlapping its
-  // window.
-  ParallelFor(J, 256, [&](const IndexRange& r) {
-    for (std::size_t j = r.begin(); j != r.end(); ++j) {
-      plan.t_first[j] = leg.t_start + Distance(positions[j], leg.start) / c0;
-      plan.t_last[j] = leg.t_end + Distance(positions[j], leg.end) / c0;
-      std::size_t n = 0;
-      while (n < plan.steps && StepOverlap(plan, j, n).length <= 0.0) ++n;
-      plan.first_n[j] = n;
-      while (n < plan.steps && StepOverlap(plan, j, n).length > 0.0) ++n;
-      plan.count[j] = n - plan.first_n[j];
-    }
-  });
-
-  plan.points.kind = plan.mapped ? ObserverSetKind::kGrid : ObserverSetKind::kList;
-  plan.points.origin = set.origin;
-  plan.points.name = "hub-relative points of set " + set.name;
   if (plan.mapped) {
     // Lattice columns m = q i - sign n over every column i and step n.
     const std::vector<double>& along = plan.axis == 0 ? set.x : set.y;
@@ -212,13 +234,81 @@ LegPlan Plan(const Case& rc, const ObserverSet& set, const std::vector<Vec3>& po
     const long m_max = plan.sign > 0 ? span_i : span_i + span_n;
     plan.width = static_cast<std::size_t>(m_max - plan.m_min + 1);
     plan.nx = set.x.size();
-    const double s = d / static_cast<double>(plan.q);
-    std::vector<double> lattice(plan.width);
-    for (std::size_t m = 0; m < plan.width; ++m)
-      lattice[m] = along.front() + static_cast<double>(static_cast<long>(m) + plan.m_min) * s;
+    return plan;
+  }
+  std::atomic<std::size_t> total{0};
+  ParallelFor(J, 256, [&](const IndexRange& r) {
+    std::size_t sum = 0;
+    for (std::size_t j = r.begin(); j != r.end(); ++j) sum += AcceptedSteps(plan, set.Position(j), c0).count;
+    total += sum;
+  });
+  if (total > kMaxObserversPerSet) {
+    throw InputError(rc.flight->origin + ": set " + set.name + ": expected at most " +
+                     std::to_string(kMaxObserversPerSet) + " hub-relative points per leg, found " +
+                     std::to_string(total.load()) +
+                     " (a grid flown across its axes is evaluated per observer and time)");
+  }
+  return plan;
+}
+
+// The part of `frame` that observers [first, first + positions.size()) of
+// `set` read (a map: whole grid rows). On a leg along X the chunk's rows of
+// the map; along Y the band of lattice rows its observers read, of which
+// those `previous` (the chunk before, null: none) holds are kept from it.
+// Every point has the coordinates it has in the whole map.
+LegPlan ChunkPlan(const Case& rc, const ObserverSet& set, const LegPlan& frame, const std::vector<Vec3>& positions,
+                  std::size_t first, const LegPlan* previous) {
+  LegPlan plan = frame;
+  const FlightLeg& leg = *plan.leg;
+  const std::size_t J = positions.size();
+  plan.first_n.assign(J, 0);
+  plan.count.assign(J, 0);
+  plan.t_first.assign(J, 0.0);
+  plan.t_last.assign(J, 0.0);
+  ParallelFor(J, 256, [&](const IndexRange& r) {
+    for (std::size_t j = r.begin(); j != r.end(); ++j) {
+      const Accepted a = AcceptedSteps(plan, positions[j], rc.c0);
+      plan.t_first[j] = a.t_first;
+      plan.t_last[j] = a.t_last;
+      plan.first_n[j] = a.first;
+      plan.count[j] = a.count;
+    }
+  });
+
+  plan.points.kind = plan.mapped ? ObserverSetKind::kGrid : ObserverSetKind::kList;
+  plan.points.origin = set.origin;
+  plan.points.name = "hub-relative points of set " + set.name;
+  if (plan.mapped) {
+    const std::vector<double>& along = plan.axis == 0 ? set.x : set.y;
+    const double s = plan.spacing / static_cast<double>(plan.q);
+    const std::size_t r0 = first / plan.nx, r1 = r0 + J / plan.nx;
+    plan.row0 = r0;
+    // The lattice indices held, [lo, hi] (0 .. width - 1).
+    long lo = 0, hi = static_cast<long>(plan.width) - 1;
+    if (plan.axis == 1) {
+      const long span_n = static_cast<long>(plan.steps - 1);
+      lo = plan.q * static_cast<long>(r0) - (plan.sign > 0 ? span_n : 0) - plan.m_min;
+      hi = plan.q * static_cast<long>(r1 - 1) + (plan.sign > 0 ? 0 : span_n) - plan.m_min;
+      plan.band_lo = lo;
+      if (previous != nullptr) {
+        const long previous_hi = previous->band_lo + static_cast<long>(previous->ms_a.size() / plan.nx) - 1;
+        if (previous_hi >= lo) plan.kept = static_cast<std::size_t>(previous_hi - lo + 1) * plan.nx;
+      }
+    }
+    const long evaluated_lo = lo + static_cast<long>(plan.kept / plan.nx);
+    std::vector<double> lattice(static_cast<std::size_t>(hi - evaluated_lo + 1));
+    for (std::size_t k = 0; k < lattice.size(); ++k) {
+      const long m = evaluated_lo + static_cast<long>(k);
+      lattice[k] = along.front() + static_cast<double>(m + plan.m_min) * s;
+    }
     // P + xi = the lattice itself (P: the leg's start, the leg case's hub).
-    plan.points.x = plan.axis == 0 ? lattice : set.x;
-    plan.points.y = plan.axis == 0 ? set.y : lattice;
+    if (plan.axis == 0) {
+      plan.points.x = lattice;
+      plan.points.y.assign(set.y.begin() + static_cast<std::ptrdiff_t>(r0), set.y.begin() + static_cast<std::ptrdiff_t>(r1));
+    } else {
+      plan.points.x = set.x;
+      plan.points.y = lattice;
+    }
     plan.points.z = set.z;
   } else {
     plan.offset.assign(J, 0);
@@ -226,11 +316,6 @@ LegPlan Plan(const Case& rc, const ObserverSet& set, const std::vector<Vec3>& po
     for (std::size_t j = 0; j < J; ++j) {
       plan.offset[j] = total;
       total += plan.count[j];
-    }
-    if (total > kMaxObserversPerSet) {
-      throw InputError(rc.flight->origin + ": set " + set.name + ": expected at most " +
-                       std::to_string(kMaxObserversPerSet) + " hub-relative points per leg, found " +
-                       std::to_string(total) + " (a grid flown across its axes is evaluated per observer and time)");
     }
     plan.points.points.resize(total);
     ParallelFor(J, 256, [&](const IndexRange& r) {
@@ -245,6 +330,36 @@ LegPlan Plan(const Case& rc, const ObserverSet& set, const std::vector<Vec3>& po
     });
   }
   return plan;
+}
+
+// Puts the points of `previous` that `plan` keeps (its last ones) before
+// the points `plan` evaluated.
+void KeepPoints(LegPlan& plan, const LegPlan& previous) {
+  if (plan.kept == 0) return;
+  const std::size_t from = previous.ms_a.size() - plan.kept;
+  for (auto [mine, theirs] : {std::pair{&plan.ms_a, &previous.ms_a}, std::pair{&plan.ms_z, &previous.ms_z},
+                              std::pair{&plan.ripple_f, &previous.ripple_f},
+                              std::pair{&plan.ripple_s, &previous.ripple_s}})
+    mine->insert(mine->begin(), theirs->begin() + static_cast<std::ptrdiff_t>(from), theirs->end());
+}
+
+// Observers per chunk of `set`: whole grid rows (a multiple of the HDF5
+// files' chunk height where it fits), as many as keep the chunk's
+// hub-relative points over every leg within `points` (on a leg along Y
+// beside the band of the propagation tail every chunk holds) and its
+// observers within points / 8. At least one row.
+std::size_t ChunkStep(const ObserverSet& set, const std::vector<LegPlan>& frames, std::size_t points) {
+  const SetShape shape = Shape(set);
+  const std::size_t unit = shape.grid ? shape.columns : 1;
+  std::size_t per_unit = 1;
+  for (const LegPlan& f : frames) {
+    if (!f.mapped) per_unit += unit * f.steps;
+    else per_unit += f.axis == 0 ? f.width : static_cast<std::size_t>(f.q) * f.nx;
+  }
+  std::size_t units = std::max<std::size_t>(1, std::min(points / per_unit, points / 8 / unit));
+  const std::size_t align = shape.grid ? kGridChunkRows : 16384;
+  if (units >= align) units -= units % align;
+  return std::min(units * unit, std::max<std::size_t>(set.size(), 1));
 }
 
 // The requested observers of a set: (local index, run-wide number).
@@ -295,6 +410,81 @@ void WriteHistories(const Case& rc, const std::vector<LegPlan>& plans,
     }
     for (HistorySink* sink : request.sinks) sink->Write(h);
   }
+}
+
+// Evaluates the points of `plan` (leg l of `set`) through RunCase as the
+// observers of the leg's case, into the plan's mean squares and ripple.
+void EvaluatePlan(const Case& rc, const RunOptions& options, const RunControl& control,
+                  const std::vector<FlightLeg>& legs, std::size_t l, const ObserverSet& set,
+                  const std::vector<std::pair<std::size_t, std::size_t>>& history_observers, LegPlan& plan,
+                  FlyoverSummary& fs, ConvergenceSummary& convergence) {
+  const Flight& flight = *rc.flight;
+  const std::size_t P = plan.points.size();
+  plan.ms_a.assign(P, 0.0);
+  plan.ms_z.assign(P, 0.0);
+  plan.ripple_f.assign(P, 0.0);
+  plan.ripple_s.assign(P, 0.0);
+  fs.hub_relative_points += P;
+  if (!history_observers.empty()) plan.capture.emplace(HistoryPoints(plan, history_observers));
+  if (P > 0) {
+    Case lc = LegCase(rc, legs[l]);
+    lc.observer_sets.push_back(plan.points);
+    MeanSquareCollector collector({plan.ms_a, plan.ms_z, plan.ripple_f, plan.ripple_s},
+                                  plan.capture ? &*plan.capture : nullptr);
+    Sink* collect[] = {&collector};
+    Summary s;
+    RunControl leg_control;
+    leg_control.scheduler = control.scheduler;
+    try {
+      RunCase(lc, options, collect, &s, leg_control);
+    } catch (const InputError& e) {
+      throw InputError(flight.waypoints_origin + ": flight.waypoints[" + std::to_string(l) + "] -> [" +
+                       std::to_string(l + 1) + "]: the hub-relative points of set " + set.name +
+                       " (positions with the hub at waypoint " + std::to_string(l) + "): " + e.what());
+    }
+    fs.evaluation.evaluation_s += s.evaluation_s;
+    fs.evaluation.threads = s.threads;
+    fs.evaluation.simd_level = s.simd_level;
+    fs.evaluation.propagation = s.propagation;
+    fs.evaluation.options = s.options;
+    MergeConvergence(convergence, s.convergence, options.mode);
+  }
+}
+
+// The exposure stage of a chunk (observers first.. of `set`): each
+// observer's history from its own slots.
+std::vector<Exposure> ChunkExposures(const Case& rc, const ObserverSet& set, bool plain, std::size_t first,
+                                     const std::vector<LegPlan>& plans, FlyoverSummary& fs) {
+  const auto exposure_start = std::chrono::steady_clock::now();
+  const std::size_t J = plans.empty() ? 0 : plans.front().count.size();
+  std::vector<Exposure> exposures(J);
+  ParallelFor(J, 64, [&](const IndexRange& r) {
+    std::vector<ExposureSample> history;
+    std::vector<double> scratch;
+    for (std::size_t j = r.begin(); j != r.end(); ++j) {
+      history.clear();
+      for (const LegPlan& plan : plans) {
+        for (std::size_t c = 0; c < plan.count[j]; ++c) {
+          const std::size_t n = plan.first_n[j] + c;
+          const std::size_t i = plan.Index(j, n);
+          // Step n holds its mean square over [t_n - dt/2, t_n + dt/2),
+          // cut to the window of arrivals from the leg.
+          const Overlap o = StepOverlap(plan, j, n);
+          history.push_back({o.end, o.length, plan.ms_a[i], plan.ms_z[i], plan.ripple_f[i], plan.ripple_s[i]});
+        }
+      }
+      exposures[j] = ComputeExposure(history, scratch);
+    }
+  });
+  for (std::size_t j = 0; j < J; ++j) {
+    if (!std::isfinite(exposures[j].sel_a_db) || !std::isfinite(exposures[j].sel_z_db)) {
+      const auto [who, where] = NameObserver(rc, set, plain, first + j);
+      throw InputError(where + ": " + who + ": expected sound from the flight (the path passes it), found " +
+                       "no exposure (unloaded rotors, or no emission from the path reaches it)");
+    }
+  }
+  fs.exposure_s += SecondsSince(exposure_start);
+  return exposures;
 }
 
 }  // namespace
@@ -369,95 +559,62 @@ void RunFlyover(const Case& rc, const RunOptions& options, std::span<ExposureSin
     CheckHistoryObservers(flyover.history.observers, total, "--observer");
   }
   ConvergenceSummary convergence;
-  std::size_t run_first = 0;
+  std::size_t run_first = 0, done = 0, total_observers = 0;
+  for (const ObserverSet& set : sets) total_observers += set.size();
+  const std::size_t chunk_points = flyover.chunk_points > 0 ? flyover.chunk_points : kFlyoverChunkPoints;
   for (std::size_t index = 0; index < sets.size(); ++index) {
     const ObserverSet& set = sets[index];
     const bool plain = IsPlainSet(rc, index);
     const std::size_t J = set.size();
-    std::vector<Vec3> positions(J);
-    for (std::size_t j = 0; j < J; ++j) positions[j] = set.Position(j);
     fs.observers += J;
 
-    std::vector<LegPlan> plans;
-    const auto history_observers = HistoryObservers(flyover.history, run_first, J);
+    // Every leg's step and map over the whole set, then the set in chunks
+    // of whole rows: each chunk's hub-relative points, their evaluation,
+    // the exposures of its observers, handed to the sinks as one block.
+    std::vector<LegPlan> frames;
     for (std::size_t l = 0; l < legs.size(); ++l) {
-      LegPlan plan = Plan(rc, set, positions, legs[l], l + 1 == legs.size(), flyover, true);
-      if (flyover.per_observer && plan.mapped) {
+      LegPlan frame = Frame(rc, set, legs[l], l + 1 == legs.size(), flyover, true);
+      if (flyover.per_observer && frame.mapped) {
         // The map's steps, evaluated per observer: the map's check.
         FlyoverOptions same_steps = flyover;
-        same_steps.max_time_step_s = plan.dt;
-        plan = Plan(rc, set, positions, legs[l], l + 1 == legs.size(), same_steps, false);
+        same_steps.max_time_step_s = frame.dt;
+        frame = Frame(rc, set, legs[l], l + 1 == legs.size(), same_steps, false);
       }
-      (plan.mapped ? fs.mapped_legs : fs.direct_legs) += 1;
-      fs.min_time_step_s = std::min(fs.min_time_step_s, plan.dt);
-      fs.max_time_step_s = std::max(fs.max_time_step_s, plan.dt);
-      const std::size_t P = plan.points.size();
-      plan.ms_a.assign(P, 0.0);
-      plan.ms_z.assign(P, 0.0);
-      plan.ripple_f.assign(P, 0.0);
-      plan.ripple_s.assign(P, 0.0);
-      fs.hub_relative_points += P;
-      if (!history_observers.empty()) plan.capture.emplace(HistoryPoints(plan, history_observers));
-      if (P > 0) {
-        Case lc = LegCase(rc, legs[l]);
-        lc.observer_sets.push_back(plan.points);
-        MeanSquareCollector collector({plan.ms_a, plan.ms_z, plan.ripple_f, plan.ripple_s},
-                                      plan.capture ? &*plan.capture : nullptr);
-        Sink* collect[] = {&collector};
-        Summary s;
-        RunControl leg_control;
-        leg_control.scheduler = control.scheduler;
-        try {
-          RunCase(lc, options, collect, &s, leg_control);
-        } catch (const InputError& e) {
-          throw InputError(flight.waypoints_origin + ": flight.waypoints[" + std::to_string(l) + "] -> [" +
-                           std::to_string(l + 1) + "]: the hub-relative points of set " + set.name +
-                           " (positions with the hub at waypoint " + std::to_string(l) + "): " + e.what());
-        }
-        fs.evaluation.evaluation_s += s.evaluation_s;
-        fs.evaluation.threads = s.threads;
-        fs.evaluation.simd_level = s.simd_level;
-        fs.evaluation.propagation = s.propagation;
-        fs.evaluation.options = s.options;
-        MergeConvergence(convergence, s.convergence, options.mode);
-      }
-      plans.push_back(std::move(plan));
-      if (control.progress) control.progress(index, sets.size());
+      (frame.mapped ? fs.mapped_legs : fs.direct_legs) += 1;
+      fs.min_time_step_s = std::min(fs.min_time_step_s, frame.dt);
+      fs.max_time_step_s = std::max(fs.max_time_step_s, frame.dt);
+      frames.push_back(std::move(frame));
     }
-
-    // The exposure stage: each observer's history from its own slots.
-    const auto exposure_start = std::chrono::steady_clock::now();
-    std::vector<Exposure> exposures(J);
-    ParallelFor(J, 64, [&](const IndexRange& r) {
-      std::vector<ExposureSample> history;
-      std::vector<double> scratch;
-      for (std::size_t j = r.begin(); j != r.end(); ++j) {
-        history.clear();
-        for (const LegPlan& plan : plans) {
-          for (std::size_t c = 0; c < plan.count[j]; ++c) {
-            const std::size_t n = plan.first_n[j] + c;
-            const std::size_t i = plan.Index(j, n);
-            // Step n holds its mean square over [t_n - dt/2, t_n + dt/2),
-            // cut to the window of arrivals from the leg.
-            const Overlap o = StepOverlap(plan, j, n);
-            history.push_back({o.end, o.length, plan.ms_a[i], plan.ms_z[i], plan.ripple_f[i], plan.ripple_s[i]});
-          }
-        }
-        exposures[j] = ComputeExposure(history, scratch);
+    // A chunk keeps the map rows along Y its predecessor shares with it,
+    // except where histories are asked for in the set (their harmonics are
+    // captured as the points are evaluated): there each chunk evaluates its
+    // whole band.
+    const bool keep_rows = HistoryObservers(flyover.history, run_first, J).empty();
+    const std::size_t step = ChunkStep(set, frames, chunk_points);
+    std::vector<LegPlan> plans;
+    for (std::size_t first = 0; first < J; first += step) {
+      const std::size_t chunk = std::min(step, J - first);
+      std::vector<Vec3> positions(chunk);
+      for (std::size_t j = 0; j < chunk; ++j) positions[j] = set.Position(first + j);
+      std::vector<LegPlan> previous = std::move(plans);
+      plans.clear();
+      const auto history_observers = HistoryObservers(flyover.history, run_first + first, chunk);
+      for (std::size_t l = 0; l < legs.size(); ++l) {
+        const LegPlan* before = keep_rows && !previous.empty() ? &previous[l] : nullptr;
+        LegPlan plan = ChunkPlan(rc, set, frames[l], positions, first, before);
+        EvaluatePlan(rc, options, control, legs, l, set, history_observers, plan, fs, convergence);
+        if (before != nullptr) KeepPoints(plan, *before);
+        plans.push_back(std::move(plan));
       }
-    });
-    for (std::size_t j = 0; j < J; ++j) {
-      if (!std::isfinite(exposures[j].sel_a_db) || !std::isfinite(exposures[j].sel_z_db)) {
-        const auto [who, where] = NameObserver(rc, set, plain, j);
-        throw InputError(where + ": " + who + ": expected sound from the flight (the path passes it), found " +
-                         "no exposure (unloaded rotors, or no emission from the path reaches it)");
+      previous.clear();
+      const std::vector<Exposure> exposures = ChunkExposures(rc, set, plain, first, plans, fs);
+      WriteHistories(rc, plans, history_observers, positions, exposures, flyover.history);
+      for (ExposureSink* sink : sinks) {
+        if (first == 0) sink->BeginSet(set, plain);
+        sink->WriteBlock(ExposureBlock{set, plain, first, run_first, positions, exposures});
       }
-    }
-    fs.exposure_s += SecondsSince(exposure_start);
-    WriteHistories(rc, plans, history_observers, positions, exposures, flyover.history);
-    for (ExposureSink* sink : sinks) {
-      sink->BeginSet(set, plain);
-      sink->WriteBlock(ExposureBlock{set, plain, 0, run_first, positions, exposures});
+      done += chunk;
+      if (control.progress) control.progress(done, total_observers);
     }
     run_first += J;
   }

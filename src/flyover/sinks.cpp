@@ -7,6 +7,7 @@
 #include <hdf5_hl.h>
 
 #include <cmath>
+#include <iterator>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -68,7 +69,7 @@ void FlyoverCsvSink::WriteBlock(const ExposureBlock& block) {
   for (std::size_t j = 0; j < block.positions.size(); ++j) {
     const Exposure& e = block.exposures[j];
     for (const Metric& m : kMetrics)
-      if (!std::isfinite(e.*m.value)) csv.Fail("observer " + std::to_string(block.run_first + j + 1) + ": " +
+      if (!std::isfinite(e.*m.value)) csv.Fail("observer " + std::to_string(block.run_first + block.first + j + 1) + ": " +
                                                m.name + " is not finite; non-finite values are never written");
     const Vec3& x = block.positions[j];
     // The shortest text that reads back as exactly the same double
@@ -98,6 +99,8 @@ struct FlyoverHdf5Sink::State final : CoordinateWriter {
   GridScales grid;
   Hdf5Handle observer_scale;
   SetShape shape;
+  std::vector<Hdf5Handle> metrics;  // the set's datasets, in kMetrics' order
+  std::size_t written = 0;          // the set's observers written
   std::vector<std::string> set_names;
   const Case* rotor_case = nullptr;
   explicit State(const std::string& path) : target(path), output(path), check("cannot write " + path, true) {}
@@ -119,6 +122,7 @@ struct FlyoverHdf5Sink::State final : CoordinateWriter {
     if (!values.empty()) Ok(H5Dwrite(set, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), name);
   }
   void CloseSet() {
+    metrics.clear();
     for (Hdf5Handle* h : {&grid.columns, &grid.rows, &observer_scale, &group}) h->Reset();
   }
 };
@@ -187,6 +191,7 @@ void FlyoverHdf5Sink::BeginSet(const ObserverSet& set, bool /*plain*/) {
   State& s = *state_;
   s.CloseSet();
   s.shape = Shape(set);
+  s.written = 0;
   s.set_names.push_back(set.name);
   s.group = Hdf5Handle(s.Ok(H5Gcreate2(s.file, set.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), set.name),
                        H5Gclose);
@@ -204,25 +209,45 @@ void FlyoverHdf5Sink::BeginSet(const ObserverSet& set, bool /*plain*/) {
 
 void FlyoverHdf5Sink::WriteBlock(const ExposureBlock& block) {
   State& s = *state_;
-  const bool geo = s.rotor_case->georeference.has_value();
-  // The run hands a set in one block.
-  if (block.first != 0 || block.positions.size() != s.shape.size())
-    throw std::logic_error("FlyoverHdf5Sink: a set arrives in one block");
-  std::vector<hsize_t> dims;
-  for (std::size_t d : s.shape.Dimensions()) dims.push_back(d);
+  // The run hands a set in blocks of whole rows, in order.
+  if (block.first != s.written || block.first + block.positions.size() > s.shape.size() ||
+      (s.shape.grid && (block.first % s.shape.columns != 0 || block.positions.size() % s.shape.columns != 0)))
+    throw std::logic_error("FlyoverHdf5Sink: a set arrives in blocks of whole rows, in order");
+  if (s.metrics.empty()) CreateMetrics(s);
+  std::vector<hsize_t> start{block.first}, count{block.positions.size()};
+  if (s.shape.grid) {
+    start = {block.first / s.shape.columns, 0};
+    count = {block.positions.size() / s.shape.columns, s.shape.columns};
+  }
   std::vector<double> values(block.exposures.size());
-  for (const Metric& m : kMetrics) {
+  for (std::size_t k = 0; k < std::size(kMetrics); ++k) {
+    const Metric& m = kMetrics[k];
     for (std::size_t j = 0; j < values.size(); ++j) {
       values[j] = block.exposures[j].*m.value;
       if (!std::isfinite(values[j]))
         throw std::runtime_error("cannot write " + s.target + ": " + block.set.name + " point " +
-                                 std::to_string(j + 1) + ": " + m.name + " is not finite");
+                                 std::to_string(block.first + j + 1) + ": " + m.name + " is not finite");
     }
+    if (values.empty()) continue;
+    const hid_t set = s.metrics[k];
+    const Hdf5Handle file_space(s.Ok(H5Dget_space(set), m.name), H5Sclose);
+    s.Ok(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), m.name);
+    const Hdf5Handle memory_space(s.Ok(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), m.name),
+                                  H5Sclose);
+    s.Ok(H5Dwrite(set, H5T_NATIVE_DOUBLE, memory_space, file_space, H5P_DEFAULT, values.data()), m.name);
+  }
+  s.written += block.positions.size();
+}
+
+void FlyoverHdf5Sink::CreateMetrics(State& s) {
+  const bool geo = s.rotor_case->georeference.has_value();
+  std::vector<hsize_t> dims;
+  for (std::size_t d : s.shape.Dimensions()) dims.push_back(d);
+  for (const Metric& m : kMetrics) {
     // A data variable: with _FillValue, as every snapshot level (no point
     // holds the fill: the metrics are finite).
     Hdf5Handle h = CreateDataset(s.check, s.group, m.name, dims, m.units, m.long_name,
                                  DatasetLayout{s.compression, true, false, kDataFillValue});
-    s.Write(h, dims, values, m.name);
     if (s.shape.grid) {
       s.Ok(H5DSattach_scale(h, s.grid.rows, 0), "dimension scale of " + std::string(m.name));
       s.Ok(H5DSattach_scale(h, s.grid.columns, 1), "dimension scale of " + std::string(m.name));
@@ -230,6 +255,7 @@ void FlyoverHdf5Sink::WriteBlock(const ExposureBlock& block) {
       s.Ok(H5DSattach_scale(h, s.observer_scale, 0), "dimension scale of " + std::string(m.name));
     }
     WriteDataCoordinates(s.check, h, s.shape.grid, s.grid.map_axes, geo, "x y z");
+    s.metrics.push_back(std::move(h));
   }
 }
 

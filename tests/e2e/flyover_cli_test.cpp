@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -240,6 +241,59 @@ TEST_F(FlyoverCli, OutputsThatAreInputsOrEachOtherAreRefusedBeforeAnything) {
   a << deck.rdbuf();
   b << original.rdbuf();
   EXPECT_EQ(a.str(), b.str()) << "the leg's case is untouched";
+}
+
+// Off a terminal, progress lines on stderr every HERON_PROGRESS_INTERVAL_S
+// (0 here: one after every block, so the test never waits on the clock),
+// for flyovers (a block a grid row, HERON_FLYOVER_CHUNK_POINTS=1) and
+// snapshot runs alike; -q silences them. Only their form and order are
+// checked, never a time.
+std::vector<std::size_t> ProgressCounts(const std::string& err, std::size_t& total) {
+  static const std::regex line(
+      "heron: progress: ([0-9,]+) of ([0-9,]+) observers \\(([0-9]+) %\\), [0-9hmins ]+ elapsed"
+      "(, about [0-9hmins ]+ left)?");
+  std::vector<std::size_t> counts;
+  std::istringstream in(err);
+  const auto number = [](std::string text) {
+    text.erase(std::remove(text.begin(), text.end(), ','), text.end());
+    return static_cast<std::size_t>(std::stoull(text));
+  };
+  for (std::string l; std::getline(in, l);) {
+    if (l.rfind("heron: progress:", 0) != 0) continue;
+    std::smatch m;
+    EXPECT_TRUE(std::regex_match(l, m, line)) << l;
+    if (m.empty()) continue;
+    const std::size_t done = number(m[1].str());
+    total = number(m[2].str());
+    EXPECT_LE(done, total) << l;
+    EXPECT_EQ(std::stoul(m[3].str()), 100 * done / total) << l;
+    EXPECT_EQ(m[4].matched, done > 0 && done < total) << l << ": a time left while observers are left";
+    counts.push_back(done);
+  }
+  return counts;
+}
+
+TEST_F(FlyoverCli, ProgressLinesOffATerminalAreWellFormedAndMonotonicAndQuietSilencesThem) {
+  ::setenv("HERON_PROGRESS_INTERVAL_S", "0", 1);
+  ::setenv("HERON_FLYOVER_CHUNK_POINTS", "1", 1);
+  const std::string snapshot = "'" + (fs::path(HERON_SOURCE_DIR) / "tests" / "data" / "hover-axis.toml").string() + "'";
+  for (const std::string& run : {"run '" + kSmall.string() + "' --csv out.csv", "run " + snapshot + " --csv out.csv"}) {
+    SCOPED_TRACE(run);
+    ASSERT_EQ(Heron(run), 0) << err_;
+    std::size_t total = 0;
+    const std::vector<std::size_t> counts = ProgressCounts(err_, total);
+    ASSERT_FALSE(counts.empty()) << err_;
+    EXPECT_TRUE(std::is_sorted(counts.begin(), counts.end())) << err_;
+    EXPECT_EQ(counts.back(), total) << "the last line after the last block";
+    if (run.find(kSmall.string()) != std::string::npos) {
+      EXPECT_EQ(total, 224u);
+      EXPECT_EQ(counts.size(), 3u + 13u) << "a line a block: the three points, then the grid row by row";
+    }
+    ASSERT_EQ(Heron(run + " -q"), 0) << err_;
+    EXPECT_EQ(err_.find("progress"), std::string::npos) << err_;
+  }
+  ::unsetenv("HERON_PROGRESS_INTERVAL_S");
+  ::unsetenv("HERON_FLYOVER_CHUNK_POINTS");
 }
 
 }  // namespace

@@ -26,18 +26,22 @@ namespace {
 
 const std::string kSmall = std::string(HERON_SOURCE_DIR) + "/tests/data/flyover/h34-flyover-small.toml";
 
-// Keeps every set's exposures.
+// Keeps every set's exposures (a set in one or more blocks, in order).
 class Keep final : public ExposureSink {
  public:
+  void BeginSet(const ObserverSet&, bool) override { sets.emplace_back(); }
   void WriteBlock(const ExposureBlock& block) override {
-    sets.emplace_back(block.exposures.begin(), block.exposures.end());
+    EXPECT_EQ(block.first, sets.back().size()) << "the blocks of a set arrive in order";
+    sets.back().insert(sets.back().end(), block.exposures.begin(), block.exposures.end());
+    ++blocks;
   }
+  std::size_t blocks = 0;
   void Finish(const ConvergenceSummary&) override {}
   std::vector<std::vector<Exposure>> sets;
 };
 
 std::vector<std::vector<Exposure>> Fly(const Case& rc, int threads, const FlyoverOptions& fo = {},
-                                       FlyoverSummary* summary = nullptr) {
+                                       FlyoverSummary* summary = nullptr, std::size_t* blocks = nullptr) {
   RunOptions options;
   options.threads = threads;
   Keep keep;
@@ -45,6 +49,7 @@ std::vector<std::vector<Exposure>> Fly(const Case& rc, int threads, const Flyove
   FlyoverSummary s;
   RunFlyover(rc, options, sinks, &s, {}, fo);
   if (summary != nullptr) *summary = s;
+  if (blocks != nullptr) *blocks = keep.blocks;
   return keep.sets;
 }
 
@@ -265,6 +270,90 @@ TEST(FlyoverLegs, ALegsEnergyScalesWithTheSquareOfItsLoads) {
       for (const auto level : {&Exposure::sel_a_db, &Exposure::sel_z_db}) {
         const double expected = Energy(first[s][j].*level) + 4.0 * Energy(second[s][j].*level);
         EXPECT_NEAR(Energy(both[s][j].*level) / expected, 1.0, 1e-12) << "set " << s << " observer " << j;
+      }
+    }
+  }
+}
+
+// The stream: a set cut into chunks of grid rows (here one row a chunk)
+// gives every observer the exposure, and every history, the whole set gives,
+// bit for bit: a chunk's part of a map holds the points of the whole map its
+// observers read, with the same coordinates (on a leg along Y the band of
+// lattice rows, shared with the chunk before), and a leg evaluated per
+// observer the same points.
+class KeepHistories final : public HistorySink {
+ public:
+  void Write(const ObserverHistory& history) override { histories.push_back(history); }
+  void Finish() override {}
+  std::vector<ObserverHistory> histories;
+};
+
+void ExpectSameExposures(const std::vector<std::vector<Exposure>>& a, const std::vector<std::vector<Exposure>>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t s = 0; s < a.size(); ++s) {
+    ASSERT_EQ(a[s].size(), b[s].size());
+    for (std::size_t j = 0; j < a[s].size(); ++j) {
+      EXPECT_EQ(a[s][j].sel_a_db, b[s][j].sel_a_db) << "set " << s << " observer " << j;
+      EXPECT_EQ(a[s][j].sel_z_db, b[s][j].sel_z_db) << "set " << s << " observer " << j;
+      EXPECT_EQ(a[s][j].lasmax_db, b[s][j].lasmax_db) << "set " << s << " observer " << j;
+      EXPECT_EQ(a[s][j].lafmax_db, b[s][j].lafmax_db) << "set " << s << " observer " << j;
+      EXPECT_EQ(a[s][j].t_lasmax_s, b[s][j].t_lasmax_s) << "set " << s << " observer " << j;
+      EXPECT_EQ(a[s][j].duration_10db_s, b[s][j].duration_10db_s) << "set " << s << " observer " << j;
+    }
+  }
+}
+
+TEST(FlyoverStream, ChunksOfRowsGiveTheExposuresOfTheWholeSet) {
+  Case along_y = ReadConfig(kSmall);
+  along_y.flight->waypoints = {{0.0, -250.0, 60.96}, {0.0, 250.0, 60.96}};
+  Case backwards = along_y;
+  backwards.flight->waypoints = {{0.0, 250.0, 60.96}, {0.0, -250.0, 60.96}};
+  Case legs = TwoLegs(ReadConfig(kSmall), nullptr, nullptr);
+  const std::vector<std::pair<const char*, Case>> cases{
+      {"along +X", ReadConfig(kSmall)}, {"along +Y", along_y}, {"along -Y", backwards}, {"two legs", legs}};
+  for (const auto& [name, rc] : cases) {
+    SCOPED_TRACE(name);
+    FlyoverOptions rows;
+    rows.chunk_points = 1;
+    std::size_t whole_blocks = 0, row_blocks = 0;
+    FlyoverSummary whole_summary, row_summary;
+    const auto whole = Fly(rc, 2, {}, &whole_summary, &whole_blocks);
+    const auto chunked = Fly(rc, 2, rows, &row_summary, &row_blocks);
+    EXPECT_EQ(whole_blocks, whole.size()) << "a small set is one chunk";
+    EXPECT_EQ(row_blocks, 3u + 13u) << "the three points one by one, the grid row by row";
+    ExpectSameExposures(whole, chunked);
+    EXPECT_EQ(whole_summary.hub_relative_points, row_summary.hub_relative_points)
+        << "no point evaluated twice";
+  }
+}
+
+TEST(FlyoverStream, HistoriesInChunksAreTheHistoriesOfTheWholeSet) {
+  Case along_y = ReadConfig(kSmall);
+  along_y.flight->waypoints = {{0.0, -250.0, 60.96}, {0.0, 250.0, 60.96}};
+  for (const Case& rc : {ReadConfig(kSmall), along_y}) {
+    std::vector<std::vector<ObserverHistory>> runs;
+    std::vector<std::vector<std::vector<Exposure>>> exposures;
+    for (std::size_t chunk_points : {std::size_t{0}, std::size_t{1}}) {
+      KeepHistories keep;
+      FlyoverOptions fo;
+      fo.chunk_points = chunk_points;
+      fo.history.observers = {2, 4, 60, 224};  // a point, the grid's first, a middle and the last observer
+      fo.history.sinks = {&keep};
+      exposures.push_back(Fly(rc, 2, fo));
+      runs.push_back(keep.histories);
+    }
+    ExpectSameExposures(exposures[0], exposures[1]);
+    ASSERT_EQ(runs[0].size(), 4u);
+    ASSERT_EQ(runs[1].size(), 4u);
+    for (std::size_t h = 0; h < 4; ++h) {
+      const ObserverHistory &a = runs[0][h], &b = runs[1][h];
+      EXPECT_EQ(a.observer, b.observer);
+      ASSERT_EQ(a.steps.size(), b.steps.size());
+      for (std::size_t n = 0; n < a.steps.size(); ++n) {
+        EXPECT_EQ(a.steps[n].t_s, b.steps[n].t_s);
+        EXPECT_EQ(a.steps[n].sample.ms_a, b.steps[n].sample.ms_a);
+        EXPECT_EQ(a.steps[n].spl_db, b.steps[n].spl_db);
+        EXPECT_EQ(a.steps[n].phase_rad, b.steps[n].phase_rad);
       }
     }
   }

@@ -33,7 +33,8 @@ namespace heron {
 
 // The exposures of observers [first, first + positions.size()) of `set`;
 // `run_first` counts the observers of the sets before it (CSV numbers them
-// through the run).
+// through the run). A set arrives in one or more blocks, in order, after
+// BeginSet.
 struct ExposureBlock {
   const ObserverSet& set;
   bool plain = false;
@@ -55,6 +56,10 @@ class ExposureSink {
   virtual void Finish(const ConvergenceSummary& convergence) = 0;
 };
 
+// The default chunk of FlyoverOptions::chunk_points: about 64 MB of mean
+// squares and peaks, with the chunk's observers (at most a 1/8 as many).
+inline constexpr std::size_t kFlyoverChunkPoints = std::size_t{1} << 21;
+
 struct FlyoverOptions {
   // Largest reception time step, s. On a leg along a grid axis the step is
   // the time the hub takes for spacing / q, q the smallest whole number that
@@ -63,6 +68,11 @@ struct FlyoverOptions {
   // Evaluate every observer and time on its own even where one hub-relative
   // map would serve (for tests of the map).
   bool per_observer = false;
+  // The set is streamed in chunks of whole grid rows whose hub-relative
+  // points over every leg stay within about this many (0: the default,
+  // kFlyoverChunkPoints), so memory is bounded however many observers the
+  // set holds. The outputs do not depend on it.
+  std::size_t chunk_points = 0;
   // Observers whose step-by-step histories go to history sinks
   // (heron/flyover/history.hpp); committed with the other outputs.
   HistoryRequest history;
@@ -99,6 +109,8 @@ std::vector<double> WaypointTimes(const Flight& flight);
 
 // Runs a case with [flight]: throws InputError (the key path, the values)
 // for a path or observer outside the model, before any sink commits.
+// control.progress hears the observers done (their exposures handed to the
+// sinks) of the run's, after every chunk.
 void RunFlyover(const Case& rotor_case, const RunOptions& options, std::span<ExposureSink* const> sinks,
                 FlyoverSummary* summary, const RunControl& control = {}, const FlyoverOptions& flyover = {});
 
@@ -141,6 +153,7 @@ class FlyoverHdf5Sink final : public ExposureSink {
 
  private:
   struct State;
+  static void CreateMetrics(State& s);
   std::unique_ptr<State> state_;
 };
 
