@@ -274,8 +274,17 @@ std::vector<std::size_t> ProgressCounts(const std::string& err, std::size_t& tot
 }
 
 TEST_F(FlyoverCli, ProgressLinesOffATerminalAreWellFormedAndMonotonicAndQuietSilencesThem) {
-  ::setenv("HERON_PROGRESS_INTERVAL_S", "0", 1);
-  ::setenv("HERON_FLYOVER_CHUNK_POINTS", "1", 1);
+  // Set for the commands this test runs, unset however it ends.
+  struct Environment {
+    Environment() {
+      ::setenv("HERON_PROGRESS_INTERVAL_S", "0", 1);
+      ::setenv("HERON_FLYOVER_CHUNK_POINTS", "1", 1);
+    }
+    ~Environment() {
+      ::unsetenv("HERON_PROGRESS_INTERVAL_S");
+      ::unsetenv("HERON_FLYOVER_CHUNK_POINTS");
+    }
+  } environment;
   const std::string snapshot = "'" + (fs::path(HERON_SOURCE_DIR) / "tests" / "data" / "hover-axis.toml").string() + "'";
   for (const std::string& run : {"run '" + kSmall.string() + "' --csv out.csv", "run " + snapshot + " --csv out.csv"}) {
     SCOPED_TRACE(run);
@@ -292,8 +301,6 @@ TEST_F(FlyoverCli, ProgressLinesOffATerminalAreWellFormedAndMonotonicAndQuietSil
     ASSERT_EQ(Heron(run + " -q"), 0) << err_;
     EXPECT_EQ(err_.find("progress"), std::string::npos) << err_;
   }
-  ::unsetenv("HERON_PROGRESS_INTERVAL_S");
-  ::unsetenv("HERON_FLYOVER_CHUNK_POINTS");
 }
 
 }  // namespace
