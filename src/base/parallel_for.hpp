@@ -20,15 +20,35 @@ namespace heron {
 
 using IndexRange = tbb::blocked_range<std::size_t>;
 
+// The body TBB copies into each task. A copy is made by whichever thread
+// splits a range (inside libtbb.so) and run by whichever thread takes the
+// task, so each copy announces itself: released where it is made, acquired
+// before its members are read. Without that edge a task split on one worker
+// and run on another reads memory TSan saw written by a thread it has no
+// edge to (the writer's stack is often lost, so no suppression can match).
+template <class Body>
+class AnnouncedBody {
+ public:
+  AnnouncedBody(const Body& body, const char* token) : body_(&body), token_(token) { TsanRelease(this); }
+  AnnouncedBody(const AnnouncedBody& other) : body_(other.body_), token_(other.token_) { TsanRelease(this); }
+  AnnouncedBody& operator=(const AnnouncedBody&) = delete;
+  void operator()(const IndexRange& range) const {
+    TsanAcquire(this);
+    TsanAcquire(token_);
+    (*body_)(range);
+    TsanRelease(token_);
+  }
+
+ private:
+  const Body* body_;
+  const char* token_;
+};
+
 template <class Body>
 void ParallelFor(std::size_t n, std::size_t grain, const Body& body) {
   const char token = 0;
   TsanRelease(&token);
-  tbb::parallel_for(IndexRange(0, n, grain), [&](const IndexRange& range) {
-    TsanAcquire(&token);
-    body(range);
-    TsanRelease(&token);
-  });
+  tbb::parallel_for(IndexRange(0, n, grain), AnnouncedBody<Body>(body, &token));
   TsanAcquire(&token);
 }
 
