@@ -582,6 +582,18 @@ void RunFlyover(const Case& rc, const RunOptions& options, std::span<ExposureSin
   RunFlyoverEvaluation(rc, options, sinks, summary, control, flyover, nullptr);
 }
 
+void CloseAndCommit(std::span<ExposureSink* const> sinks, std::span<HistorySink* const> histories,
+                    const ConvergenceSummary& convergence) {
+  std::vector<ExposureSink*> closed, whole;
+  for (ExposureSink* sink : sinks) (sink->Close(convergence) ? closed : whole).push_back(sink);
+  std::vector<HistorySink*> closed_histories, whole_histories;
+  for (HistorySink* sink : histories) (sink->Close() ? closed_histories : whole_histories).push_back(sink);
+  for (ExposureSink* sink : whole) sink->Finish(convergence);
+  for (HistorySink* sink : whole_histories) sink->Finish();
+  for (ExposureSink* sink : closed) sink->Finish(convergence);
+  for (HistorySink* sink : closed_histories) sink->Finish();
+}
+
 void RunFlyoverEvaluation(const Case& rc, const RunOptions& options, std::span<ExposureSink* const> sinks,
                           FlyoverSummary* summary, const RunControl& control, const FlyoverOptions& flyover,
                           SelAHalves* check) {
@@ -677,17 +689,7 @@ void RunFlyoverEvaluation(const Case& rc, const RunOptions& options, std::span<E
   fs.evaluation.observers = fs.hub_relative_points;
   fs.evaluation.sets = fs.sets;
   fs.evaluation.rotors = rc.rotors.size();
-  // All or nothing, as RunCase: every sink closes before any commits; the
-  // sinks that commit where they close (the default Close) go first.
-  std::vector<ExposureSink*> closed, whole;
-  for (ExposureSink* sink : sinks) (sink->Close(convergence) ? closed : whole).push_back(sink);
-  std::vector<HistorySink*> closed_histories, whole_histories;
-  for (HistorySink* sink : flyover.history.sinks)
-    (sink->Close() ? closed_histories : whole_histories).push_back(sink);
-  for (ExposureSink* sink : whole) sink->Finish(convergence);
-  for (HistorySink* sink : whole_histories) sink->Finish();
-  for (ExposureSink* sink : closed) sink->Finish(convergence);
-  for (HistorySink* sink : closed_histories) sink->Finish();
+  CloseAndCommit(sinks, flyover.history.sinks, convergence);
   fs.total_s = SecondsSince(start);
   if (summary != nullptr) *summary = fs;
 }

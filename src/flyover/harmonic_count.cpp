@@ -123,16 +123,7 @@ void RunFlyoverSettlingSelA(const Case& rc, const RunOptions& options, std::span
   for (ExposureSink* sink : sinks) held.Replay(*sink);
   for (HistorySink* sink : flyover.history.sinks) held_histories.Replay(*sink);
   for (ExposureSink* sink : sinks) sink->UseHarmonics(fs.harmonics, fs.harmonics_criterion);
-  const ConvergenceSummary& convergence = fs.evaluation.convergence;
-  std::vector<ExposureSink*> closed, whole;
-  for (ExposureSink* sink : sinks) (sink->Close(convergence) ? closed : whole).push_back(sink);
-  std::vector<HistorySink*> closed_histories, whole_histories;
-  for (HistorySink* sink : flyover.history.sinks)
-    (sink->Close() ? closed_histories : whole_histories).push_back(sink);
-  for (ExposureSink* sink : whole) sink->Finish(convergence);
-  for (HistorySink* sink : whole_histories) sink->Finish();
-  for (ExposureSink* sink : closed) sink->Finish(convergence);
-  for (HistorySink* sink : closed_histories) sink->Finish();
+  CloseAndCommit(sinks, flyover.history.sinks, fs.evaluation.convergence);
   fs.total_s = total_s;
   if (summary != nullptr) *summary = fs;
 }

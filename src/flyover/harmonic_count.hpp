@@ -42,6 +42,11 @@ void RunFlyoverEvaluation(const Case& rotor_case, const RunOptions& options, std
                           FlyoverSummary* summary, const RunControl& control, const FlyoverOptions& flyover,
                           SelAHalves* check);
 
+// All or nothing, as RunCase: every sink closes before any commits; the
+// sinks that commit where they close (the default Close) go first.
+void CloseAndCommit(std::span<ExposureSink* const> sinks, std::span<HistorySink* const> histories,
+                    const ConvergenceSummary& convergence);
+
 // RunFlyover with K chosen as above (harmonic_count.cpp).
 void RunFlyoverSettlingSelA(const Case& rotor_case, const RunOptions& options, std::span<ExposureSink* const> sinks,
                             FlyoverSummary* summary, const RunControl& control, const FlyoverOptions& flyover);
