@@ -94,6 +94,7 @@ set(HERON_PHYSICS_TESTS
   physics/bpm_rotor_test.cpp
   physics/bpm_rotor_fast_test.cpp
   physics/broadband_far_field_test.cpp
+  physics/broadband_step_mean_test.cpp
   physics/snapshot_broadband_test.cpp
   physics/bpm_boundary_layer_test.cpp
   physics/bpm_shape_functions_test.cpp

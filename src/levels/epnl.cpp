@@ -78,8 +78,9 @@ Epnl EffectivePerceivedNoiseLevel(std::span<const double> pnlt, std::span<const 
   double energy = 0.0;
   for (int k = first; k <= last; ++k)
     if (std::isfinite(pnlt[u(k)])) energy += dt[u(k)] * PowerRatio(pnlt[u(k)]);
-  // D is taken from the records' own maximum, so that the band-sharing
-  // adjustment raises EPNL as it raises PNLTM.
+  // D is taken from the records' own maximum ("the maximum value of PNLT",
+  // 14 CFR Part 36 App. A, A36.4.5.1), so that the band-sharing adjustment
+  // raises EPNL as it raises PNLTM (from the adjusted PNLTM it would cancel).
   e.duration_correction_db = LevelOfPowerRatio(energy / kEpnlReferenceDurationS) - pnlt_max;
   e.epnl_db = e.pnltm_db + e.duration_correction_db;
   return e;

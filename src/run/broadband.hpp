@@ -40,10 +40,12 @@ void PrepareBroadbandFarFields(BroadbandStage& stage, const BroadbandFarFieldOpt
 // cost in direct sums (BroadbandFarFieldCost: about 800 for the H-34 of 4
 // blades, every observer below the hub), and not with RunOptions::broadband_direct. Each
 // mechanism tabulated (the output's per-mechanism bands), the lower half of
-// the directions where every observer is at or below the hub, and the
-// direct sum nearer than 11 R and within 10 degrees of the horizontal
+// the directions where every observer is at or below the hub, a polar step
+// of 1.25 degrees within 15 of the horizontal, and the direct sum nearer
+// than 11 R and within 5 degrees of the horizontal
 // (tests/physics/broadband_far_field_test.cpp validates the table from 11 R
-// out and more than 10 degrees from the horizontal).
+// out and more than 10 degrees from the horizontal,
+// tests/physics/snapshot_broadband_test.cpp a ground map's down to 5).
 void PrepareSnapshotFarFields(BroadbandStage& stage, const Case& rc, const std::vector<ObserverSet>& sets,
                               const RunOptions& options);
 

@@ -14,11 +14,12 @@
 //   ln(p^2) over the steps (the 10 R correction's coarser grid adds up to
 //   0.15 dB at 11 R: 0.18 free with it on every node) and the rotor's size
 //   beyond the two distances' 1 / r term ((R / r)^2).
-// - Within 10 degrees of the horizontal the direct sum itself is not
-//   smooth: an element's chord pointing at the observer (D_h's edge-on
-//   lobe) is hit or missed by the loads' azimuth steps, so it peaks every
-//   360 / A degrees of azimuth by up to 10 dB in the high bands. No
-//   tolerance there (docs/BROADBAND.md, "In flyovers").
+// - Within 10 degrees of the horizontal no tolerance: the direct sum is
+//   converged there (its step mean of D_h, broadband_step_mean_test.cpp),
+//   but its narrow minimum about the disk's plane is not resolved by the
+//   default table. Measured on this rotor at 11-200 R, free field: 4-10 dB
+//   in some band, 1.5-2.1 dB in dB(A) 0-10 degrees from the horizontal and
+//   4.7-6.3 dB(A) within 3 degrees (docs/BROADBAND.md, "In flyovers").
 // - Nearer than 10 R, or outside the tabulated polar range, the direct sum
 //   itself: equal to rounding (1e-12 relative).
 #include <gtest/gtest.h>

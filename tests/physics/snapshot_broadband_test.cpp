@@ -2,18 +2,23 @@
 // (run/broadband.hpp: PrepareSnapshotFarFields, EvaluateBroadband) against
 // the direct prepared sum at every observer (RunOptions::broadband_direct,
 // the path before the tables): configs/h34-trimmed.toml (the H-34 trimmed,
-// 20 elements x 72 steps, hub 200 ft up) with a 41 x 41 ground grid 2000 ft
-// square under the hub (most of it seen more than 10 degrees below the
-// horizontal: BENCHMARKS.md's 4000 ft map reads too few observers from the
-// table for it to pay), free field as the case is, and through air with
-// absorption over a grass ground (the image path).
+// 20 elements x 72 steps, hub 200 ft up) with a 41 x 41 ground grid 4000 ft
+// square under the hub (BENCHMARKS.md's map: seen from 4 degrees below the
+// horizontal at its corners to straight down), free field as the case is,
+// and through air with absorption over a grass ground (the image path).
 // - Where an observer is read from the table (11 R and more from the hub's
-//   emission point on both paths, more than 10 degrees from the horizontal):
+//   emission point on both paths, more than 5 degrees from the horizontal):
 //   each mechanism's bands and their sum within the far-field test's
 //   tolerances (tests/physics/broadband_far_field_test.cpp: 0.35 dB per
 //   band from 11 R, 0.25 dB from 15 R out, bands within 60 dB of the
 //   observer's strongest), the residual being the table's bilinear
-//   interpolation over its 5 degree steps and its two distances' 1 / r term.
+//   interpolation over its steps and its two distances' 1 / r term. Found
+//   0.10 dB for the bands' sum and 0.18 dB for one mechanism's band; the
+//   snapshot's polar step of 1.25 degrees within 15 of the horizontal is
+//   what holds them there (2.5 degrees: 0.58 and 1.1 dB at 3-5 degrees).
+//   Among them, observers 5-10 degrees from the horizontal, which the
+//   table reads since the direct sum converged there (docs/BROADBAND.md,
+//   "Near the disk's plane").
 // - Everywhere else the direct sum itself, bit for bit (the same function).
 // - Some observers of the grid are read from the table (the comparison is
 //   not empty), and a set of the report's two observers builds no table
@@ -32,6 +37,7 @@
 
 #include "heron/acoustics/acoustics.hpp"
 #include "heron/acoustics/broadband_far_field.hpp"
+#include "heron/base/units.hpp"
 #include "heron/base/vec3.hpp"
 #include "heron/case/observers.hpp"
 #include "heron/levels/bands.hpp"
@@ -59,12 +65,12 @@ Case OverGrass() {
   return rc;
 }
 
-// The 41 x 41 grid, 2000 ft square, on the ground under the hub.
+// The 41 x 41 grid, 4000 ft square, on the ground under the hub.
 ObserverSet Grid() {
   ObserverSet set;
   set.kind = ObserverSetKind::kList;
   for (int i = 0; i < 41; ++i)
-    for (int k = 0; k < 41; ++k) set.points.push_back(Vec3{(-1000.0 + 50.0 * k) * kFt, (-1000.0 + 50.0 * i) * kFt, 0.0});
+    for (int k = 0; k < 41; ++k) set.points.push_back(Vec3{(-2000.0 + 100.0 * k) * kFt, (-2000.0 + 100.0 * i) * kFt, 0.0});
   return set;
 }
 
@@ -100,7 +106,7 @@ void ExpectTheTableMatchesTheDirectSum(const Case& rc) {
   ASSERT_EQ(a.size(), d.size());
   RotorBroadbandScratch w;
   std::vector<double> scratch(per);
-  std::size_t read = 0;
+  std::size_t read = 0, near_plane = 0;
   double worst_sum = 0.0, worst_mechanism = 0.0;
   for (std::size_t j = 0; j < sets[0].size(); ++j) {
     const Vec3 x = sets[0].Position(j);
@@ -110,7 +116,10 @@ void ExpectTheTableMatchesTheDirectSum(const Case& rc) {
       continue;
     }
     ++read;
-    const double r_e = Distance(x.data(), RetardHub(*t.rotor, x, t.c0).retarded_hub);
+    const HubRetardation retarded = RetardHub(*t.rotor, x, t.c0);
+    const double* hub = retarded.retarded_hub;
+    const double r_e = Distance(x.data(), hub);
+    if (std::atan2(hub[2] - x[2], std::hypot(hub[0] - x[0], hub[1] - x[1])) < 10.0 * kRadPerDeg) ++near_plane;
     const double limit = r_e < 15.0 * t.rotor->radius ? 0.35 : 0.25;
     std::vector<double> sa(nb, 0.0), sd(nb, 0.0);
     double peak = 0.0;
@@ -138,17 +147,20 @@ void ExpectTheTableMatchesTheDirectSum(const Case& rc) {
     }
   }
   EXPECT_GT(read, 800u) << "observers read from the table";
-  std::printf("%zu of %zu observers from the table; worst %.3f dB (sum), %.3f dB (a mechanism)\n", read,
-              sets[0].size(), worst_sum, worst_mechanism);
+  EXPECT_GT(near_plane, 400u) << "observers 5-10 degrees from the horizontal read from the table";
+  std::printf("%zu of %zu observers from the table (%zu of them 5-10 degrees from the horizontal); worst %.3f dB "
+              "(sum), %.3f dB (a mechanism)\n",
+              read, sets[0].size(), near_plane, worst_sum, worst_mechanism);
 }
 
 TEST(SnapshotBroadband, TheTableMatchesTheDirectSumFreeField) { ExpectTheTableMatchesTheDirectSum(H34()); }
 
 TEST(SnapshotBroadband, TheTableMatchesTheDirectSumOverGrass) { ExpectTheTableMatchesTheDirectSum(OverGrass()); }
 
-// The report's two observers, and BENCHMARKS.md's 41 x 41 map 4000 ft square
-// (about 390 of its observers in the table's range, fewer than the table's
-// cost): no table.
+// The report's two observers, and a 9 x 9 map 4000 ft square (81
+// observers, fewer than the table's cost of about 1000 direct sums): no
+// table; BENCHMARKS.md's 41 x 41 map of the same extent (1486 observers in
+// the table's range): a table.
 TEST(SnapshotBroadband, AFewObserversAreSummedDirectly) {
   const std::vector<ObserverSet> sets = RunSets(H34());
   ASSERT_EQ(sets.size(), 1u);
@@ -157,12 +169,14 @@ TEST(SnapshotBroadband, AFewObserversAreSummedDirectly) {
   std::optional<BroadbandStage> stage = PrepareBroadband(H34(), options);
   PrepareSnapshotFarFields(*stage, H34(), sets, options);
   EXPECT_FALSE(stage->far[0].has_value());
-  ObserverSet wide;
-  wide.kind = ObserverSetKind::kList;
-  for (int i = 0; i < 41; ++i)
-    for (int k = 0; k < 41; ++k) wide.points.push_back(Vec3{(-2000.0 + 100.0 * k) * kFt, (-2000.0 + 100.0 * i) * kFt, 0.0});
-  PrepareSnapshotFarFields(*stage, H34(), {wide}, options);
+  ObserverSet coarse;
+  coarse.kind = ObserverSetKind::kList;
+  for (int i = 0; i < 9; ++i)
+    for (int k = 0; k < 9; ++k) coarse.points.push_back(Vec3{(-2000.0 + 500.0 * k) * kFt, (-2000.0 + 500.0 * i) * kFt, 0.0});
+  PrepareSnapshotFarFields(*stage, H34(), {coarse}, options);
   EXPECT_FALSE(stage->far[0].has_value());
+  PrepareSnapshotFarFields(*stage, H34(), {Grid()}, options);
+  EXPECT_TRUE(stage->far[0].has_value());
 }
 
 TEST(SnapshotBroadband, ResultsDoNotDependOnTheThreadCount) {

@@ -24,15 +24,18 @@
 //
 // Where it holds (tests/physics/broadband_far_field_test.cpp): more than 10
 // degrees from the horizontal, within 0.35 dB per band of the direct sum at
-// 11 R and 0.25 dB from 15 R out. Within 10 degrees of the horizontal the
-// direct sum is not smooth itself (an element's chord pointing at the
-// observer is hit or missed by the loads' azimuth steps: peaks every 360 /
-// A degrees of azimuth, up to 10 dB in the high bands), and the table reads
-// it at its nodes. An observer nearer than `near_radii` R on either path,
-// or outside the tabulated polar range, is summed directly
-// (ReceivedRotorBroadband), so the result is the direct sum's there; so is
-// one seen within `plane_direct` of the horizontal on either path, where
-// that is asked (snapshot maps: 10 degrees, the validated range).
+// 11 R and 0.25 dB from 15 R out. Nearer the horizontal the sum has a narrow
+// minimum about the disk's plane (D_h vanishes in each element's own plane),
+// which the default 2.5 degree polar step there does not resolve: on a
+// ground map of the H-34 the table read 0.58 dB off the direct sum in the
+// bands' sum 3-5 degrees from the horizontal and 2.5 dB below 3; with
+// plane_step 1.25 degrees 0.10 dB from 5 degrees out, 0.21 at 3-5, and
+// still 1 to 6 dB below 3 (docs/BROADBAND.md, "In snapshot maps"). An
+// observer nearer than `near_radii` R on either path, or outside the
+// tabulated polar range, is summed directly (ReceivedRotorBroadband), so
+// the result is the direct sum's there; so is one seen within
+// `plane_direct` of the horizontal on either path, where that is asked
+// (snapshot maps: 5 degrees, with plane_step 1.25).
 //
 // Flyovers tabulate the sum over the mechanisms; snapshot runs write each
 // mechanism's bands (docs/OUTPUT-FORMAT.md) and tabulate each mechanism

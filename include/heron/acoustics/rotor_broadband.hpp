@@ -65,6 +65,14 @@ struct RotorBroadband {
   // (2 pi m / A - psi_b) / Omega and the element's frame at it.
   std::vector<double> tau;
   std::vector<ElementFrame> frame;
+  // Per source, with step_mean_directivity (periodic rotors): the element's
+  // position, span axis and section normal at the step's ends,
+  // tau -+ (period / azimuths) / 2.
+  struct StepEndAxes {
+    double y_first[3], s_first[3], z_first[3], y_last[3], s_last[3], z_last[3];
+  };
+  bool step_mean_directivity = true;
+  std::vector<StepEndAxes> step_ends;
   std::vector<double> radius;  // per element, m
   std::vector<double> psi;     // per blade, rad
   // Per (e, m): rows [row_begin[e * A + m], row_begin[e * A + m + 1]).

@@ -18,6 +18,10 @@
 //   (1 - (M - M_c) cos xi)^2) and D_l's 1 / (1 - M cos xi)^4 (B&B eqs. 19-20,
 //   RP-1218 B1-B2), with M the element's Mach number through the air. No
 //   further (1 - M_r)^-2 factor is applied: that would count it twice.
+// - Each step stands for the span of source time of its azimuth step, the
+//   section's state held: D_h takes the mean of its fast factor sin^2 Phi_e
+//   over that span (options.step_mean_directivity), the other factors the
+//   step's centre.
 // - Doppler (options.doppler): the energy received in the band centred at f
 //   is the energy emitted in the band centred at f (1 - M_r) (a proportional
 //   band maps onto a proportional band), and each emission step lasts
@@ -49,6 +53,11 @@ struct RotorSelfNoiseOptions {
   std::array<bool, kSelfNoiseMechanisms> mechanisms{true, true, true, true, true, true};
   bool doppler = true;
   double convection_ratio = 0.8;  // M_c / M
+  // D_h's edge-on lobe averaged over each azimuth step (element_frame.hpp,
+  // StepMeanSin2Phi); false: D_h at the step's centre, the midpoint rule,
+  // which an observer within a few degrees of the elements' plane needs far
+  // more azimuth steps for (docs/BROADBAND.md, "Near the disk's plane").
+  bool step_mean_directivity = true;
 };
 
 // Per mechanism and band (index [mechanism * bands + band]), the mean square

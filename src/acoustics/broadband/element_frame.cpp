@@ -48,8 +48,41 @@ ElementFrame BladeElementFrame(const Rotor& rotor, double r, double psi_b, doubl
   return f;
 }
 
+double LineComponent(const double y[3], const double axis[3], const double observer[3]) {
+  const double R[3] = {observer[0] - y[0], observer[1] - y[1], observer[2] - y[2]};
+  return Dot(R, axis);
+}
+
+StepEnds EndsOfStep(const ElementFrame& first, const ElementFrame& last, const double observer[3]) {
+  return StepEnds{LineComponent(first.y, first.s, observer), LineComponent(first.y, first.z, observer),
+                  LineComponent(last.y, last.s, observer), LineComponent(last.y, last.z, observer)};
+}
+
+double StepMeanSin2Phi(const StepEnds& ends) {
+  const double p0[2] = {ends.ry_first, ends.rz_first};
+  const double d[2] = {ends.ry_last - ends.ry_first, ends.rz_last - ends.rz_first};
+  const double length = std::hypot(d[0], d[1]);
+  const double reach = std::hypot(p0[0], p0[1]) + std::hypot(ends.ry_last, ends.rz_last);
+  if (!(reach > 0.0)) return 0.0;
+  if (!(length > 1e-9 * reach)) {  // a step of no extent: the value at its centre
+    const double y = p0[0] + 0.5 * d[0], z = p0[1] + 0.5 * d[1];
+    return y * y + z * z > 0.0 ? z * z / (y * y + z * z) : 0.0;
+  }
+  const double e[2] = {d[0] / length, d[1] / length};
+  const double u1 = p0[0] * e[0] + p0[1] * e[1], u2 = u1 + length;
+  const double foot[2] = {p0[0] - u1 * e[0], p0[1] - u1 * e[1]};
+  const double h = std::hypot(foot[0], foot[1]), hz = foot[1];
+  // atan(u2 / h) - atan(u1 / h) = atan2((u2 - u1) h, h^2 + u1 u2): no
+  // cancellation when both ends are far out on one side.
+  const double angle = std::atan2(length * h, h * h + u1 * u2);
+  const double lorentz = h > 0.0 ? hz * hz / h * angle : 0.0;
+  const double log_term = hz * e[1] * std::log((h * h + u2 * u2) / (h * h + u1 * u1));
+  const double rest = e[1] * e[1] * (length - h * angle);
+  return std::clamp((lorentz + log_term + rest) / length, 0.0, 1.0);
+}
+
 ObserverLine LineToObserver(const ElementFrame& f, const double y[3], const double observer[3], double c0,
-                            double convection_ratio) {
+                            double convection_ratio, const StepEnds* ends) {
   ObserverLine l;
   const double R[3] = {observer[0] - y[0], observer[1] - y[1], observer[2] - y[2]};
   const double re = std::sqrt(Dot(R, R));
@@ -59,7 +92,9 @@ ObserverLine LineToObserver(const ElementFrame& f, const double y[3], const doub
   const double cos_theta = std::clamp(rx / re, -1.0, 1.0);
   const double sin2_phi = ry * ry + rz * rz > 0.0 ? rz * rz / (ry * ry + rz * rz) : 0.0;
   l.distance = re;
-  l.dh = DirectivityHighCos(cos_theta, sin2_phi, f.mach, convection_ratio * f.mach);
+  const double sin2_phi_h =
+      ends != nullptr && cos_theta < 0.0 ? StepMeanSin2Phi(*ends) : sin2_phi;
+  l.dh = DirectivityHighCos(cos_theta, sin2_phi_h, f.mach, convection_ratio * f.mach);
   l.dl = DirectivityLowCos(cos_theta, sin2_phi, f.mach);
   l.mach_r = Dot(f.v, R) / (c0 * re);
   l.valid = true;

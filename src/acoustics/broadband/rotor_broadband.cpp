@@ -64,6 +64,9 @@ RotorBroadband PrepareRotorBroadband(const Rotor& rotor, const BladeAerodynamics
   const std::size_t S = static_cast<std::size_t>(E) * B * A;
   t.tau.resize(S);
   t.frame.resize(S);
+  t.step_mean_directivity = options.step_mean_directivity;
+  if (t.step_mean_directivity && t.periodic) t.step_ends.resize(S);
+  const double dtau = t.period / A;
   double mach_max = 0.0;
   for (int e = 0; e < E; ++e)
     for (int b = 0; b < B; ++b)
@@ -72,6 +75,16 @@ RotorBroadband PrepareRotorBroadband(const Rotor& rotor, const BladeAerodynamics
         t.tau[s] = (2.0 * kPi * m / A - t.psi[b]) / rotor.omega;
         t.frame[s] = broadband::BladeElementFrame(rotor, t.radius[e], t.psi[b], t.tau[s], c0);
         mach_max = std::max(mach_max, std::sqrt(Dot(t.frame[s].v, t.frame[s].v)) / c0);
+        if (t.step_ends.empty()) continue;
+        const ElementFrame first =
+            broadband::BladeElementFrame(rotor, t.radius[e], t.psi[b], t.tau[s] - 0.5 * dtau, c0);
+        const ElementFrame last =
+            broadband::BladeElementFrame(rotor, t.radius[e], t.psi[b], t.tau[s] + 0.5 * dtau, c0);
+        RotorBroadband::StepEndAxes& a = t.step_ends[s];
+        for (int i = 0; i < 3; ++i) {
+          a.y_first[i] = first.y[i], a.s_first[i] = first.s[i], a.z_first[i] = first.z[i];
+          a.y_last[i] = last.y[i], a.s_last[i] = last.s[i], a.z_last[i] = last.z[i];
+        }
       }
 
   // The sections' spectra for unit directivity at 1 m, as RotorSelfNoiseAtObserver's.
@@ -168,14 +181,33 @@ void RotorBroadbandAtObserver(const RotorBroadband& t, const Vec3& observer, Rot
         const std::size_t s = (static_cast<std::size_t>(e) * t.blades + b) * A + m;
         const double n = std::round((tau_c - t.tau[s]) / T);
         broadband::ObserverLine line;
+        broadband::StepEnds ends;
+        const broadband::StepEnds* step = t.step_mean_directivity ? &ends : nullptr;
         if (t.periodic) {
           const ElementFrame& f = t.frame[s];
-          const double y[3] = {f.y[0] + n * T * rotor.hub_velocity[0], f.y[1] + n * T * rotor.hub_velocity[1],
-                               f.y[2] + n * T * rotor.hub_velocity[2]};
-          line = broadband::LineToObserver(f, y, observer.data(), t.c0, t.convection_ratio);
+          const double shift[3] = {n * T * rotor.hub_velocity[0], n * T * rotor.hub_velocity[1],
+                                   n * T * rotor.hub_velocity[2]};
+          const double y[3] = {f.y[0] + shift[0], f.y[1] + shift[1], f.y[2] + shift[2]};
+          if (step) {
+            // The observer relative to the unshifted sources: the same lines.
+            const double o[3] = {observer[0] - shift[0], observer[1] - shift[1], observer[2] - shift[2]};
+            const RotorBroadband::StepEndAxes& a = t.step_ends[s];
+            ends.ry_first = broadband::LineComponent(a.y_first, a.s_first, o);
+            ends.rz_first = broadband::LineComponent(a.y_first, a.z_first, o);
+            ends.ry_last = broadband::LineComponent(a.y_last, a.s_last, o);
+            ends.rz_last = broadband::LineComponent(a.y_last, a.z_last, o);
+          }
+          line = broadband::LineToObserver(f, y, observer.data(), t.c0, t.convection_ratio, step);
         } else {
-          const ElementFrame f = broadband::BladeElementFrame(rotor, t.radius[e], t.psi[b], t.tau[s] + T * n, t.c0);
-          line = broadband::LineToObserver(f, f.y, observer.data(), t.c0, t.convection_ratio);
+          const double tau = t.tau[s] + T * n;
+          const ElementFrame f = broadband::BladeElementFrame(rotor, t.radius[e], t.psi[b], tau, t.c0);
+          if (step) {
+            const double dtau = T / A;
+            const ElementFrame first = broadband::BladeElementFrame(rotor, t.radius[e], t.psi[b], tau - 0.5 * dtau, t.c0);
+            const ElementFrame last = broadband::BladeElementFrame(rotor, t.radius[e], t.psi[b], tau + 0.5 * dtau, t.c0);
+            ends = broadband::EndsOfStep(first, last, observer.data());
+          }
+          line = broadband::LineToObserver(f, f.y, observer.data(), t.c0, t.convection_ratio, step);
         }
         w.amp_h[m] = w.amp_l[m] = 0.0;
         w.rung[m] = -1;

@@ -37,6 +37,7 @@ RotorSelfNoise RotorSelfNoiseAtObserver(const Rotor& rotor, const BladeAerodynam
   for (int i = 0; i < nb; ++i) log_f[i] = band_hz[i] > 0.0 ? std::log10(band_hz[i]) : -1e300;
 
   const double T = 2.0 * kPi / rotor.omega;
+  const double dtau = T / A;  // one azimuth step
   // The revolution of emission centred on the hub's emission time for
   // reception at t = 0, as the tonal evaluator's snapshot.
   const double tau_c = -RetardHub(rotor, observer, c0).tau0;
@@ -76,8 +77,15 @@ RotorSelfNoise RotorSelfNoiseAtObserver(const Rotor& rotor, const BladeAerodynam
         double tau = (2.0 * kPi * m / A - psi_b) / rotor.omega;
         tau += T * std::round((tau_c - tau) / T);
         const ElementFrame frame = broadband::BladeElementFrame(rotor, r, psi_b, tau, c0);
+        broadband::StepEnds ends;
+        if (options.step_mean_directivity) {
+          const ElementFrame first = broadband::BladeElementFrame(rotor, r, psi_b, tau - 0.5 * dtau, c0);
+          const ElementFrame last = broadband::BladeElementFrame(rotor, r, psi_b, tau + 0.5 * dtau, c0);
+          ends = broadband::EndsOfStep(first, last, observer.data());
+        }
         const broadband::ObserverLine line =
-            broadband::LineToObserver(frame, frame.y, observer.data(), c0, options.convection_ratio);
+            broadband::LineToObserver(frame, frame.y, observer.data(), c0, options.convection_ratio,
+                                      options.step_mean_directivity ? &ends : nullptr);
         if (!line.valid) continue;
         const SelfNoisePrepared prepared = AtObserver(unit[m], line.dh, line.dl, line.distance);
         const double mr = line.mach_r;
