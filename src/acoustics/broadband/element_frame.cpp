@@ -59,25 +59,27 @@ StepEnds EndsOfStep(const ElementFrame& first, const ElementFrame& last, const d
 }
 
 double StepMeanSin2Phi(const StepEnds& ends) {
-  const double p0[2] = {ends.ry_first, ends.rz_first};
-  const double d[2] = {ends.ry_last - ends.ry_first, ends.rz_last - ends.rz_first};
-  const double length = std::hypot(d[0], d[1]);
-  const double reach = std::hypot(p0[0], p0[1]) + std::hypot(ends.ry_last, ends.rz_last);
-  if (!(reach > 0.0)) return 0.0;
-  if (!(length > 1e-9 * reach)) {  // a step of no extent: the value at its centre
-    const double y = p0[0] + 0.5 * d[0], z = p0[1] + 0.5 * d[1];
+  const double y0 = ends.ry_first, z0 = ends.rz_first;
+  const double dy = ends.ry_last - y0, dz = ends.rz_last - z0;
+  const double length2 = dy * dy + dz * dz, reach2 = y0 * y0 + z0 * z0 + ends.ry_last * ends.ry_last +
+                                                     ends.rz_last * ends.rz_last;
+  if (!(reach2 > 0.0)) return 0.0;
+  if (!(length2 > 1e-18 * reach2)) {  // a step of no extent: the value at its centre
+    const double y = y0 + 0.5 * dy, z = z0 + 0.5 * dz;
     return y * y + z * z > 0.0 ? z * z / (y * y + z * z) : 0.0;
   }
-  const double e[2] = {d[0] / length, d[1] / length};
-  const double u1 = p0[0] * e[0] + p0[1] * e[1], u2 = u1 + length;
-  const double foot[2] = {p0[0] - u1 * e[0], p0[1] - u1 * e[1]};
-  const double h = std::hypot(foot[0], foot[1]), hz = foot[1];
+  const double length = std::sqrt(length2);
+  const double ey = dy / length, ez = dz / length;
+  const double u1 = y0 * ey + z0 * ez, u2 = u1 + length;
+  const double fy = y0 - u1 * ey, fz = z0 - u1 * ez;  // the foot nearest the origin
+  const double h2 = fy * fy + fz * fz, h = std::sqrt(h2);
   // atan(u2 / h) - atan(u1 / h) = atan2((u2 - u1) h, h^2 + u1 u2): no
   // cancellation when both ends are far out on one side.
-  const double angle = std::atan2(length * h, h * h + u1 * u2);
-  const double lorentz = h > 0.0 ? hz * hz / h * angle : 0.0;
-  const double log_term = hz * e[1] * std::log((h * h + u2 * u2) / (h * h + u1 * u1));
-  const double rest = e[1] * e[1] * (length - h * angle);
+  const double angle = std::atan2(length * h, h2 + u1 * u2);
+  const double lorentz = h > 0.0 ? fz * fz / h * angle : 0.0;
+  const double cross = fz * ez;
+  const double log_term = cross != 0.0 ? cross * std::log((h2 + u2 * u2) / (h2 + u1 * u1)) : 0.0;
+  const double rest = ez * ez * (length - h * angle);
   return std::clamp((lorentz + log_term + rest) / length, 0.0, 1.0);
 }
 
