@@ -7,8 +7,11 @@
 // directivity at 1 m, per mechanism, tabulated at the band centres times
 // each of a ladder of Doppler factors 10^(k h), h = (band spacing) /
 // points_per_band, over the factors the rotor's sources can have
-// (1 - M_r for |M_r| up to the fastest element's Mach number). The table is
-// read-only: threads share it.
+// (1 - M_r for |M_r| up to the fastest element's Mach number). Rung r + n
+// of band i is rung r of band i + 1 (n = points_per_band): each row holds
+// its spectrum once on the grid h apart, about 5.6 times fewer values than
+// rungs x bands for the one-third-octave bands. The table is read-only:
+// threads share it.
 //
 // RotorBroadbandAtObserver is then, per source, the line to the observer
 // (distance, D_h, D_l, M_r), the emission revolution (the same centring on
@@ -83,12 +86,15 @@ struct RotorBroadband {
     std::size_t offset = 0;
   };
   std::vector<Row> rows;
-  // Interpolated: rungs x bands per row (float, Pa^2 at 1 m); exact: one
-  // SelfNoisePrepared per (e, m).
+  // Interpolated: per row the spectrum (float, Pa^2 at 1 m) on the grid
+  // log10 f = log_band[0] + rung_first + k h, k = j points_per_band + p
+  // stored at p phase_length + j (rung r of band i is node k = i
+  // points_per_band + r); exact: one SelfNoisePrepared per (e, m).
   int points_per_band = 8;
   double rung_step = 0.0;   // h, decades
   double rung_first = 0.0;  // log10 of the lowest Doppler factor
   int rungs = 0;
+  int phase_length = 0;
   std::vector<float> table;
   std::vector<SelfNoisePrepared> exact;
   bool mechanisms[kSelfNoiseMechanisms] = {};

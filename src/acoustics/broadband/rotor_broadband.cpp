@@ -107,6 +107,12 @@ RotorBroadband PrepareRotorBroadband(const Rotor& rotor, const BladeAerodynamics
     const double hi = std::log10(1.0 + mach_max) + t.rung_step;
     t.rungs = static_cast<int>(std::ceil((hi - lo) / t.rung_step)) + 2;
     t.rung_first = lo;
+    // Rung r of band i is the spectrum at log10 f = log_band[0] +
+    // rung_first + (i points_per_band + r) h: the rungs of neighbouring bands
+    // overlap, so each row holds the spectrum once on that grid, in
+    // points_per_band phases of `phase_length` (phase p, node j: grid point
+    // j points_per_band + p), each rung's bands then contiguous in one phase.
+    t.phase_length = nb + (t.rungs - 1) / points_per_band + 1;
   }
   t.row_begin.assign(per_step + 1, 0);
   std::size_t active_rows = 0;  // to size the table once
@@ -124,9 +130,10 @@ RotorBroadband PrepareRotorBroadband(const Rotor& rotor, const BladeAerodynamics
       for (int j = 0; j < kSelfNoiseMechanisms; ++j) active_rows += options.mechanisms[j] && UnitAmplitude(unit, j) > 0.0;
     }
   }
+  const std::size_t row_size = static_cast<std::size_t>(points_per_band) * static_cast<std::size_t>(t.phase_length);
   if (points_per_band > 0) {
     t.rows.reserve(active_rows);
-    t.table.reserve(active_rows * static_cast<std::size_t>(t.rungs) * nb);
+    t.table.reserve(active_rows * row_size);
   }
   double ms[kSelfNoiseMechanisms];
   for (int e = 0; e < E; ++e) {
@@ -143,13 +150,14 @@ RotorBroadband PrepareRotorBroadband(const Rotor& rotor, const BladeAerodynamics
         row.low = j == static_cast<int>(SelfNoiseMechanism::kSeparation) && unit.stalled;
         row.offset = t.table.size();
         t.rows.push_back(row);
-        t.table.resize(t.table.size() + static_cast<std::size_t>(t.rungs) * nb);
+        t.table.resize(t.table.size() + row_size);
       }
-      for (int r = 0; r < t.rungs; ++r)
-        for (int i = 0; i < nb; ++i) {
-          SectionBandMeanSquareLog(unit, t.log_band[i] + t.rung_first + r * t.rung_step, ms);
+      for (int p = 0; p < points_per_band; ++p)
+        for (int j = 0; j < t.phase_length; ++j) {
+          const int k = j * points_per_band + p;
+          SectionBandMeanSquareLog(unit, t.log_band[0] + t.rung_first + k * t.rung_step, ms);
           for (std::size_t q = first_row; q < t.rows.size(); ++q)
-            t.table[t.rows[q].offset + static_cast<std::size_t>(r) * nb + i] =
+            t.table[t.rows[q].offset + static_cast<std::size_t>(p) * t.phase_length + j] =
                 static_cast<float>(ms[t.rows[q].mechanism]);
         }
     }
@@ -248,12 +256,16 @@ void RotorBroadbandAtObserver(const RotorBroadband& t, const Vec3& observer, Rot
           continue;
         }
         const double f1 = w.frac[m], f0 = 1.0 - f1;
+        // Rung r = c points_per_band + p: phase p from node c; rung r + 1 the next phase, or phase 0 from c + 1.
+        const int ppb = t.points_per_band, c = w.rung[m] / ppb, p = w.rung[m] % ppb;
+        const std::size_t lo_at = static_cast<std::size_t>(p) * t.phase_length + c;
+        const std::size_t hi_at = p + 1 < ppb ? lo_at + t.phase_length : static_cast<std::size_t>(c) + 1;
         for (std::uint32_t q = t.row_begin[em]; q < t.row_begin[em + 1]; ++q) {
           const RotorBroadband::Row& row = t.rows[q];
           const double a = (row.low ? w.amp_l[m] : w.amp_h[m]) / weights;
           const double a0 = a * f0, a1 = a * f1;
-          const float* lo = t.table.data() + row.offset + static_cast<std::size_t>(w.rung[m]) * nb;
-          const float* hi = lo + nb;
+          const float* lo = t.table.data() + row.offset + lo_at;
+          const float* hi = t.table.data() + row.offset + hi_at;
           double* o = out.data() + static_cast<std::size_t>(row.mechanism) * nb;
           for (int i = 0; i < nb; ++i) o[i] += a0 * lo[i] + a1 * hi[i];
         }
