@@ -4,7 +4,8 @@
 # steps, hub 200 ft up) with a ground grid 4000 ft square under the hub
 # (COUNT x COUNT receivers, default 41; the report's two observers kept),
 # whole `heron run` processes writing HDF5 on THREADS threads (default 2),
-# alternating the default terms (with broadband) and `--terms loading`.
+# alternating the default terms (loading, thickness and broadband) and the
+# tonal terms (`--terms loading,thickness`).
 # With BASE set to another executable, its default-terms run is alternated
 # with HERON's (an A/B of two builds). Prints each run's user CPU, wall and
 # peak resident memory (GNU time).
@@ -49,6 +50,6 @@ for _ in $(seq "$runs"); do
   if [ -n "$base" ]; then
     one "base default" "$base"
   else
-    one "tonal (--terms loading)" "$heron" --terms loading
+    one "tonal (--terms loading,thickness)" "$heron" --terms loading,thickness
   fi
 done

@@ -67,12 +67,16 @@ void PrepareSnapshotFarFields(BroadbandStage& stage, const Case& rc, const std::
     BroadbandFarFieldOptions far;
     far.per_mechanism = true;
     far.near_radii = 11.0;
-    // Nearer the horizontal than 5 degrees the table is not validated
-    // (docs/BROADBAND.md, "In snapshot maps"); from there to 15 degrees its
-    // polar step is 1.25 degrees, the sum's narrow minimum about the disk's
-    // plane being sharper than the flyovers' 2.5 degrees resolve.
-    far.plane_direct = 5.0 * kDeg;
+    // Nearer the horizontal than 3 degrees the table is not validated
+    // (docs/BROADBAND.md, "In snapshot maps"); from there to 5 degrees its
+    // polar step is 0.625 degrees and to 15 degrees 1.25, the sum's narrow
+    // minimum about the disk's plane being sharper than the flyovers' 2.5
+    // degrees resolve.
+    far.plane_direct = 3.0 * kDeg;
     far.plane_step = 1.25 * kDeg;
+    far.plane_fine_band = 5.0 * kDeg;
+    far.plane_fine_step = 0.625 * kDeg;
+    far.plane_fine_near_radii = 20.0;
     // The image observers are below the ground, lower still.
     far.polar_max = highest <= rc.rotors[h].hub_position[2] ? 90.0 * kDeg : 180.0 * kDeg;
     // The table pays where it would read more observers than it costs in

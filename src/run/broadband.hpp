@@ -37,15 +37,16 @@ void PrepareBroadbandFarFields(BroadbandStage& stage, const BroadbandFarFieldOpt
 
 // A snapshot run's tables: per rotor, only where the run's observers (every
 // set's) that the table would read (BroadbandFarFieldReads) outnumber its
-// cost in direct sums (BroadbandFarFieldCost: about 800 for the H-34 of 4
+// cost in direct sums (BroadbandFarFieldCost: about 1135 for the H-34 of 4
 // blades, every observer below the hub), and not with RunOptions::broadband_direct. Each
 // mechanism tabulated (the output's per-mechanism bands), the lower half of
 // the directions where every observer is at or below the hub, a polar step
-// of 1.25 degrees within 15 of the horizontal, and the direct sum nearer
-// than 11 R and within 5 degrees of the horizontal
-// (tests/physics/broadband_far_field_test.cpp validates the table from 11 R
-// out and more than 10 degrees from the horizontal,
-// tests/physics/snapshot_broadband_test.cpp a ground map's down to 5).
+// of 1.25 degrees within 15 of the horizontal and 0.625 within 5, and the
+// direct sum nearer than 11 R, within 3 degrees of the horizontal and,
+// within 5, nearer than 20 R (tests/physics/broadband_far_field_test.cpp
+// validates the table from 11 R out and more than 10 degrees from the
+// horizontal, tests/physics/snapshot_broadband_test.cpp ground maps' down
+// to 3).
 void PrepareSnapshotFarFields(BroadbandStage& stage, const Case& rc, const std::vector<ObserverSet>& sets,
                               const RunOptions& options);
 

@@ -148,6 +148,67 @@ TEST(BroadbandFarField, BadStepsAreRefused) {
   o = {};
   o.inner_radii = o.reference_radii;
   EXPECT_THROW(PrepareBroadbandFarField(Table(), o), std::invalid_argument);
+  o = {};
+  o.plane_fine_band = 5.0 * kRadPerDeg;  // a fine band without its step
+  EXPECT_THROW(PrepareBroadbandFarField(Table(), o), std::invalid_argument);
+}
+
+// The polar nodes of the lower half with the snapshot maps' steps: 5 degrees
+// to 75, 1.25 to 85, 0.625 to 90 (the fine band), and the inner distance's
+// rows every other node with the last kept; without the fine band, 1.25
+// degrees from 75 to 90 (the same nodes as before the fine band existed).
+TEST(BroadbandFarField, TheFineBandHalvesThePolarStepNearThePlane) {
+  BroadbandFarFieldOptions o;
+  o.polar_max = 0.5 * kPi;
+  o.plane_step = 1.25 * kRadPerDeg;
+  o.azimuth_step = 90.0 * kRadPerDeg;  // small: only the polar nodes matter here
+  BroadbandFarFieldOptions fine = o;
+  fine.plane_fine_band = 5.0 * kRadPerDeg;
+  fine.plane_fine_step = 0.625 * kRadPerDeg;
+  std::vector<double> expected;
+  for (int q = 0; q <= 15; ++q) expected.push_back(5.0 * q);
+  for (int q = 1; q <= 8; ++q) expected.push_back(75.0 + 1.25 * q);
+  for (int q = 1; q <= 8; ++q) expected.push_back(85.0 + 0.625 * q);
+  const BroadbandFarField f = PrepareBroadbandFarField(Table(), fine);
+  ASSERT_EQ(f.polar.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(f.polar[i] / kRadPerDeg, expected[i], 1e-9) << i;
+  EXPECT_EQ(f.inner_polar.size(), 17u);  // nodes 0, 2, ..., 30 and 31
+  const BroadbandFarField plain = PrepareBroadbandFarField(Table(), o);
+  ASSERT_EQ(plain.polar.size(), 28u);
+  for (std::size_t i = 16; i < plain.polar.size(); ++i)
+    EXPECT_NEAR(plain.polar[i] / kRadPerDeg, 75.0 + 1.25 * static_cast<double>(i - 15), 1e-9) << i;
+  EXPECT_GT(BroadbandFarFieldCost(Table(), fine), BroadbandFarFieldCost(Table(), o));
+}
+
+// Which observers a snapshot-style table reads: seen 4 degrees below the
+// horizontal (in the fine band, beyond plane_direct) only from
+// plane_fine_near_radii out; 2 degrees below (within plane_direct) never;
+// 8 degrees below from near_radii out. Free field: the direct path alone.
+TEST(BroadbandFarField, NearThePlaneTheTableReadsOnlyFarEnoughOut) {
+  const RotorBroadband& t = Table();
+  const BroadbandPropagation free = PrepareBroadbandPropagation(t, std::nullopt, std::nullopt);
+  BroadbandFarFieldOptions o;
+  o.polar_max = 0.5 * kPi;
+  o.near_radii = 11.0;
+  o.plane_direct = 3.0 * kRadPerDeg;
+  o.plane_fine_band = 5.0 * kRadPerDeg;
+  o.plane_fine_step = 0.625 * kRadPerDeg;
+  o.plane_fine_near_radii = 20.0;
+  // The observer that hears at t = 0 what the hub emitted `radii` R away,
+  // `below` degrees under the horizontal, toward +y (across the flight).
+  auto at = [&](double radii, double below) {
+    const double r = radii * t.rotor->radius, e = below * kRadPerDeg, tau = -r / t.c0;
+    const Rotor& rotor = *t.rotor;
+    return Vec3{rotor.hub_position[0] + rotor.hub_velocity[0] * tau, rotor.hub_position[1] + r * std::cos(e),
+                rotor.hub_position[2] - r * std::sin(e)};
+  };
+  EXPECT_FALSE(BroadbandFarFieldReads(t, o, free, at(15.0, 4.0), 0.0));
+  EXPECT_TRUE(BroadbandFarFieldReads(t, o, free, at(25.0, 4.0), 0.0));
+  EXPECT_FALSE(BroadbandFarFieldReads(t, o, free, at(100.0, 2.0), 0.0));
+  EXPECT_TRUE(BroadbandFarFieldReads(t, o, free, at(15.0, 8.0), 0.0));
+  EXPECT_FALSE(BroadbandFarFieldReads(t, o, free, at(10.0, 8.0), 0.0));
+  o.plane_fine_near_radii = 0.0;
+  EXPECT_TRUE(BroadbandFarFieldReads(t, o, free, at(15.0, 4.0), 0.0));
 }
 
 }  // namespace

@@ -5,20 +5,23 @@
 // 20 elements x 72 steps, hub 200 ft up) with a 41 x 41 ground grid 4000 ft
 // square under the hub (BENCHMARKS.md's map: seen from 4 degrees below the
 // horizontal at its corners to straight down), free field as the case is,
-// and through air with absorption over a grass ground (the image path).
+// and through air with absorption over a grass ground (the image path);
+// and a 6000 ft map over grass, most of it seen 3-5 degrees below.
 // - Where an observer is read from the table (11 R and more from the hub's
-//   emission point on both paths, more than 5 degrees from the horizontal):
+//   emission point on both paths, more than 3 degrees from the horizontal,
+//   20 R and more within 5 degrees):
 //   each mechanism's bands and their sum within the far-field test's
 //   tolerances (tests/physics/broadband_far_field_test.cpp: 0.35 dB per
 //   band from 11 R, 0.25 dB from 15 R out, bands within 60 dB of the
 //   observer's strongest), the residual being the table's bilinear
 //   interpolation over its steps and its two distances' 1 / r term. Found
-//   0.10 dB for the bands' sum and 0.18 dB for one mechanism's band; the
-//   snapshot's polar step of 1.25 degrees within 15 of the horizontal is
-//   what holds them there (2.5 degrees: 0.58 and 1.1 dB at 3-5 degrees).
-//   Among them, observers 5-10 degrees from the horizontal, which the
-//   table reads since the direct sum converged there (docs/BROADBAND.md,
-//   "Near the disk's plane").
+//   0.10 dB for the bands' sum and 0.18 dB for one mechanism's band on the
+//   4000 ft maps (176 observers 3-5 degrees and 1100 5-10 degrees from the
+//   horizontal), 0.12 and 0.13 dB on the 6000 ft map (890 at 3-5 degrees);
+//   the snapshot's polar steps of 1.25 degrees within 15 of the horizontal
+//   and 0.625 within 5 are what hold them there (2.5 degrees: 0.58 and 1.1
+//   dB at 3-5 degrees; 1.25: 0.21 and 0.43). The table reads there since
+//   the direct sum converged (docs/BROADBAND.md, "Near the disk's plane").
 // - Everywhere else the direct sum itself, bit for bit (the same function).
 // - Some observers of the grid are read from the table (the comparison is
 //   not empty), and a set of the report's two observers builds no table
@@ -65,12 +68,15 @@ Case OverGrass() {
   return rc;
 }
 
-// The 41 x 41 grid, 4000 ft square, on the ground under the hub.
-ObserverSet Grid() {
+// A 41 x 41 grid on the ground under the hub, `side` ft square (4000 ft:
+// BENCHMARKS.md's map).
+ObserverSet Grid(double side = 4000.0) {
   ObserverSet set;
   set.kind = ObserverSetKind::kList;
+  const double half = 0.5 * side, step = side / 40.0;
   for (int i = 0; i < 41; ++i)
-    for (int k = 0; k < 41; ++k) set.points.push_back(Vec3{(-2000.0 + 100.0 * k) * kFt, (-2000.0 + 100.0 * i) * kFt, 0.0});
+    for (int k = 0; k < 41; ++k)
+      set.points.push_back(Vec3{(-half + step * k) * kFt, (-half + step * i) * kFt, 0.0});
   return set;
 }
 
@@ -89,8 +95,11 @@ BroadbandBlock Evaluate(const Case& rc, const std::vector<ObserverSet>& sets, bo
   return out;
 }
 
-void ExpectTheTableMatchesTheDirectSum(const Case& rc) {
-  const std::vector<ObserverSet> sets{Grid()};
+// The counts of observers read from the table 3-5 and 5-10 degrees from the
+// horizontal that the grid must give (the comparison covers those bands).
+void ExpectTheTableMatchesTheDirectSum(const Case& rc, double side, std::size_t least_3_to_5,
+                                       std::size_t least_5_to_10) {
+  const std::vector<ObserverSet> sets{Grid(side)};
   std::optional<BroadbandStage> direct_stage, stage;
   const BroadbandBlock direct = Evaluate(rc, sets, true, 2, direct_stage);
   const BroadbandBlock table = Evaluate(rc, sets, false, 2, stage);
@@ -106,7 +115,7 @@ void ExpectTheTableMatchesTheDirectSum(const Case& rc) {
   ASSERT_EQ(a.size(), d.size());
   RotorBroadbandScratch w;
   std::vector<double> scratch(per);
-  std::size_t read = 0, near_plane = 0;
+  std::size_t read = 0, near_plane = 0, nearer_plane = 0;
   double worst_sum = 0.0, worst_mechanism = 0.0;
   for (std::size_t j = 0; j < sets[0].size(); ++j) {
     const Vec3 x = sets[0].Position(j);
@@ -119,7 +128,11 @@ void ExpectTheTableMatchesTheDirectSum(const Case& rc) {
     const HubRetardation retarded = RetardHub(*t.rotor, x, t.c0);
     const double* hub = retarded.retarded_hub;
     const double r_e = Distance(x.data(), hub);
-    if (std::atan2(hub[2] - x[2], std::hypot(hub[0] - x[0], hub[1] - x[1])) < 10.0 * kRadPerDeg) ++near_plane;
+    const double elevation = std::atan2(hub[2] - x[2], std::hypot(hub[0] - x[0], hub[1] - x[1]));
+    if (elevation < 5.0 * kRadPerDeg)
+      ++nearer_plane;
+    else if (elevation < 10.0 * kRadPerDeg)
+      ++near_plane;
     const double limit = r_e < 15.0 * t.rotor->radius ? 0.35 : 0.25;
     std::vector<double> sa(nb, 0.0), sd(nb, 0.0);
     double peak = 0.0;
@@ -147,19 +160,29 @@ void ExpectTheTableMatchesTheDirectSum(const Case& rc) {
     }
   }
   EXPECT_GT(read, 800u) << "observers read from the table";
-  EXPECT_GT(near_plane, 400u) << "observers 5-10 degrees from the horizontal read from the table";
-  std::printf("%zu of %zu observers from the table (%zu of them 5-10 degrees from the horizontal); worst %.3f dB "
-              "(sum), %.3f dB (a mechanism)\n",
-              read, sets[0].size(), near_plane, worst_sum, worst_mechanism);
+  EXPECT_GE(nearer_plane, least_3_to_5) << "observers 3-5 degrees from the horizontal read from the table";
+  EXPECT_GE(near_plane, least_5_to_10) << "observers 5-10 degrees from the horizontal read from the table";
+  std::printf("%zu of %zu observers from the table (%zu of them 3-5 and %zu 5-10 degrees from the horizontal); "
+              "worst %.3f dB (sum), %.3f dB (a mechanism)\n",
+              read, sets[0].size(), nearer_plane, near_plane, worst_sum, worst_mechanism);
 }
 
-TEST(SnapshotBroadband, TheTableMatchesTheDirectSumFreeField) { ExpectTheTableMatchesTheDirectSum(H34()); }
+TEST(SnapshotBroadband, TheTableMatchesTheDirectSumFreeField) {
+  ExpectTheTableMatchesTheDirectSum(H34(), 4000.0, 100, 400);
+}
 
-TEST(SnapshotBroadband, TheTableMatchesTheDirectSumOverGrass) { ExpectTheTableMatchesTheDirectSum(OverGrass()); }
+TEST(SnapshotBroadband, TheTableMatchesTheDirectSumOverGrass) {
+  ExpectTheTableMatchesTheDirectSum(OverGrass(), 4000.0, 100, 400);
+}
+
+// A map 1.5 times as wide: most of it seen 3-5 degrees from the horizontal.
+TEST(SnapshotBroadband, TheTableMatchesTheDirectSumNearTheDisksPlane) {
+  ExpectTheTableMatchesTheDirectSum(OverGrass(), 6000.0, 600, 100);
+}
 
 // The report's two observers, and a 9 x 9 map 4000 ft square (81
-// observers, fewer than the table's cost of about 1000 direct sums): no
-// table; BENCHMARKS.md's 41 x 41 map of the same extent (1486 observers in
+// observers, fewer than the table's cost of about 1135 direct sums): no
+// table; BENCHMARKS.md's 41 x 41 map of the same extent (1662 observers in
 // the table's range): a table.
 TEST(SnapshotBroadband, AFewObserversAreSummedDirectly) {
   const std::vector<ObserverSet> sets = RunSets(H34());

@@ -30,12 +30,17 @@
 // ground map of the H-34 the table read 0.58 dB off the direct sum in the
 // bands' sum 3-5 degrees from the horizontal and 2.5 dB below 3; with
 // plane_step 1.25 degrees 0.10 dB from 5 degrees out, 0.21 at 3-5, and
-// still 1 to 6 dB below 3 (docs/BROADBAND.md, "In snapshot maps"). An
-// observer nearer than `near_radii` R on either path, or outside the
-// tabulated polar range, is summed directly (ReceivedRotorBroadband), so
-// the result is the direct sum's there; so is one seen within
-// `plane_direct` of the horizontal on either path, where that is asked
-// (snapshot maps: 5 degrees, with plane_step 1.25).
+// still 1 to 6 dB below 3; with 0.625 degrees within 5 of the horizontal
+// (plane_fine_step) 0.12 at 3-5 from 20 R out (docs/BROADBAND.md, "In
+// snapshot maps"). The minimum itself, 0.5-1 degree wide and up to 10 dB
+// deep within 2 degrees of the plane, no step tried resolves. An observer
+// nearer than `near_radii` R on either path, or outside the tabulated
+// polar range, is summed directly (ReceivedRotorBroadband), so the result
+// is the direct sum's there; so is one seen within `plane_direct` of the
+// horizontal on either path, where that is asked, or within
+// plane_fine_band nearer than plane_fine_near_radii R (snapshot maps: 3
+// degrees, and within 5 degrees nearer than 20 R, with plane_step 1.25 and
+// plane_fine_step 0.625).
 //
 // Flyovers tabulate the sum over the mechanisms; snapshot runs write each
 // mechanism's bands (docs/OUTPUT-FORMAT.md) and tabulate each mechanism
@@ -58,6 +63,15 @@ struct BroadbandFarFieldOptions {
   // the rotor's sum has a narrow minimum near its disk's plane.
   double plane_step = 2.5 * 3.14159265358979323846 / 180.0;   // rad
   double plane_band = 15.0 * 3.14159265358979323846 / 180.0;  // rad
+  // Within plane_fine_band (< plane_band; 0: none) of the horizontal the
+  // polar step is plane_fine_step, the minimum's flanks being steeper
+  // there, and observers seen there on either path nearer than
+  // plane_fine_near_radii R are summed directly (the two distances' 1 / r
+  // term resolves the minimum's shift with distance less well near the
+  // rotor).
+  double plane_fine_band = 0.0;        // rad
+  double plane_fine_step = 0.0;        // rad
+  double plane_fine_near_radii = 0.0;  // r_e / R
   // The polar range tabulated, [0, polar_max] rad from the downward
   // vertical: pi / 2 where every observer is at or below the hub, pi for
   // every direction.
@@ -88,6 +102,8 @@ struct BroadbandFarField {
   double inner_distance = 0.0;            // m
   double near_distance = 0.0;             // m
   double plane_direct = 0.0;               // rad
+  double plane_fine_band = 0.0;            // rad
+  double plane_fine_near_distance = 0.0;   // m
   int channels = 1;                       // 1 (the mechanisms' sum) or kSelfNoiseMechanisms
   std::array<bool, kSelfNoiseMechanisms> silent{};  // per channel: the mechanism is off (reads 0)
   int polar_nodes = 0, azimuth_nodes = 0;

@@ -125,7 +125,8 @@ void LogR2Bands(const RotorBroadband& t, const Vec3& n, double r, const Broadban
 
 // The table's directions (PrepareBroadbandFarField's and
 // BroadbandFarFieldCost's): the polar nodes polar_step apart, plane_step
-// within plane_band of the horizontal, each span divided evenly; the
+// within plane_band of the horizontal and plane_fine_step within
+// plane_fine_band, each span divided evenly; the
 // azimuths; the inner distance's rows and azimuth stride (every
 // inner_stride-th node, the first and last polar nodes kept, where it has
 // enough).
@@ -141,7 +142,7 @@ Layout MakeLayout(const BroadbandFarFieldOptions& o) {
   if (!(o.polar_step > 0.0) || !(o.plane_step > 0.0) || !(o.plane_band >= 0.0) || !(o.azimuth_step > 0.0) ||
       !(o.polar_max > 0.0) || o.polar_max > kPi + 1e-12 || !(o.inner_radii > 0.0) ||
       !(o.reference_radii > o.inner_radii) || !(o.near_radii >= 0.0) || o.inner_stride < 1 ||
-      !(o.plane_direct >= 0.0))
+      !(o.plane_direct >= 0.0) || !(o.plane_fine_band >= 0.0) || (o.plane_fine_band > 0.0 && !(o.plane_fine_step > 0.0)))
     throw std::invalid_argument("PrepareBroadbandFarField: needs positive steps and distances, polar_max <= pi");
   Layout l;
   const double half = 0.5 * kPi;
@@ -151,9 +152,22 @@ Layout MakeLayout(const BroadbandFarFieldOptions& o) {
     const int n = std::max(1, static_cast<int>(std::ceil((to - from) / step - 1e-9)));
     for (int q = l.polar.empty() ? 0 : 1; q <= n; ++q) l.polar.push_back(from + (to - from) * q / n);
   };
-  span(0.0, std::min(lo, o.polar_max), o.polar_step);
-  if (lo < o.polar_max) span(l.polar.empty() ? lo : l.polar.back(), hi, o.plane_step);
-  if (hi < o.polar_max) span(l.polar.back(), o.polar_max, o.polar_step);
+  // Each span from the last node to its end (clipped to polar_max) at its
+  // step, where that end lies beyond the previous span's.
+  double end = 0.0;
+  auto next = [&](double to, double step) {
+    to = std::min(to, o.polar_max);
+    if (!(to > end)) return;
+    span(l.polar.empty() ? end : l.polar.back(), to, step);
+    end = to;
+  };
+  next(lo, o.polar_step);
+  if (o.plane_fine_band > 0.0 && o.plane_fine_band < o.plane_band) {
+    next(half - o.plane_fine_band, o.plane_step);
+    next(half + o.plane_fine_band, o.plane_fine_step);
+  }
+  next(hi, o.plane_step);
+  next(o.polar_max, o.polar_step);
   l.azimuth_nodes = std::max(4, static_cast<int>(std::ceil(2.0 * kPi / o.azimuth_step - 1e-9)));
   l.azimuth_step = 2.0 * kPi / l.azimuth_nodes;
   const int np = static_cast<int>(l.polar.size());
@@ -166,17 +180,19 @@ Layout MakeLayout(const BroadbandFarFieldOptions& o) {
 }
 
 // Where a table reads: the emission distance at least `near`, the polar
-// angle within polar_max and at least plane_direct from the horizontal, on
+// angle within polar_max and at least plane_direct from the horizontal
+// (within plane_fine_band of it, the distance at least fine_near), on
 // the direct path and (over a ground) the image's.
 struct Limits {
-  double near = 0.0, polar_max = 0.0, plane_direct = 0.0;
+  double near = 0.0, polar_max = 0.0, plane_direct = 0.0, fine_band = 0.0, fine_near = 0.0;
 };
 bool Reads(const RotorBroadband& t, const Limits& l, const BroadbandPropagation& paths, const Vec3& observer,
            double image_plane_z, Emission& direct, Emission& reflected) {
   const double polar_limit = l.polar_max + 1e-9;
   auto holds = [&](const Emission& e) {
     return e.distance >= l.near && e.distance > 0.0 && e.theta <= polar_limit &&
-           std::abs(e.theta - 0.5 * kPi) >= l.plane_direct;
+           std::abs(e.theta - 0.5 * kPi) >= l.plane_direct &&
+           (e.distance >= l.fine_near || std::abs(e.theta - 0.5 * kPi) >= l.fine_band);
   };
   direct = EmissionToward(*t.rotor, observer, t.c0);
   if (!holds(direct)) return false;
@@ -190,7 +206,10 @@ bool Reads(const RotorBroadband& t, const Limits& l, const BroadbandPropagation&
 bool BroadbandFarFieldReads(const RotorBroadband& t, const BroadbandFarFieldOptions& o,
                             const BroadbandPropagation& paths, const Vec3& observer, double image_plane_z) {
   Emission direct, reflected;
-  return Reads(t, Limits{o.near_radii * t.rotor->radius, o.polar_max, o.plane_direct}, paths, observer, image_plane_z,
+  return Reads(t,
+               Limits{o.near_radii * t.rotor->radius, o.polar_max, o.plane_direct, o.plane_fine_band,
+                      o.plane_fine_near_radii * t.rotor->radius},
+               paths, observer, image_plane_z,
                direct, reflected);
 }
 
@@ -203,6 +222,8 @@ BroadbandFarField PrepareBroadbandFarField(const RotorBroadband& t, const Broadb
   f.inner_distance = o.inner_radii * rotor.radius;
   f.near_distance = o.near_radii * rotor.radius;
   f.plane_direct = o.plane_direct;
+  f.plane_fine_band = o.plane_fine_band;
+  f.plane_fine_near_distance = o.plane_fine_near_radii * rotor.radius;
   f.channels = o.per_mechanism ? kSelfNoiseMechanisms : 1;
   if (o.per_mechanism)
     for (int m = 0; m < kSelfNoiseMechanisms; ++m) f.silent[static_cast<std::size_t>(m)] = !t.mechanisms[m];
@@ -285,7 +306,10 @@ bool BroadbandFarFieldBands(const BroadbandFarField& f, const BroadbandPropagati
   if (out.size() != f.Values())
     throw std::invalid_argument("BroadbandFarFieldBands: out must hold one mean square per band (and mechanism)");
   Emission direct, reflected;
-  const bool far = Reads(t, Limits{f.near_distance, f.polar_max, f.plane_direct}, paths, observer, image_plane_z,
+  const bool far = Reads(t,
+                         Limits{f.near_distance, f.polar_max, f.plane_direct, f.plane_fine_band,
+                                f.plane_fine_near_distance},
+                         paths, observer, image_plane_z,
                          direct, reflected);
   if (!far) {
     // Near the rotor (or where the table has no directions): the direct sum.
