@@ -221,6 +221,73 @@ std::vector<double> Fields(const std::string& line) {
   return values;
 }
 
+// Two blade rotors: configs/h34-certification.toml with the README's tail
+// rotor (trimmed against the main rotor's torque), its three microphones.
+// Each rotor's SEL_A and SEL_Z add up, as energies, to the totals (the two
+// turn at different rates: no coherent group); each rotor's own broadband
+// is in its breakdown (the default terms against `--terms
+// loading,thickness`: the main rotor's levels rise by over 20 dB, the tail
+// rotor's at the side microphones by over 3 dB). At the centre microphone
+// the tail rotor's broadband is nil: that microphone is in the tail rotor's
+// disk plane, which holds every element's velocity and so the section
+// frames' x and y (docs/BROADBAND.md, "The rotor sum"), where both BPM
+// directivities vanish (sin^2 Phi_e = 0).
+TEST_F(FlyoverCli, TwoBladeRotorsEachCarryTheirOwnBroadband) {
+  std::ifstream in(fs::path(HERON_SOURCE_DIR) / "configs" / "h34-certification.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string c = text.str();
+  const std::string main_rotor = "main_rotor = \"main\"\n";
+  ASSERT_NE(c.find(main_rotor), std::string::npos);
+  c.replace(c.find(main_rotor), main_rotor.size(), main_rotor + "tail_rotor = \"tail\"\ntail_arm = 11.0\n");
+  c += R"(
+[[rotor]]
+name = "tail"
+rpm = 1100.0
+radius = 1.45
+blades = 4
+hub_position = [-1011.0, 0.0, 150.0]
+rotation = "counterclockwise"
+shaft_roll = 90.0
+
+[rotor.blade]
+azimuths = 36
+[[rotor.blade.section]]
+r_over_R = 0.2
+chord = 0.18
+[[rotor.blade.section]]
+r_over_R = 1.0
+chord = 0.18
+)";
+  std::ofstream(dir_ / "work" / "tail.toml") << c;
+  ASSERT_EQ(Heron("run tail.toml --csv all.csv --threads 2"), 0) << err_;
+  ASSERT_EQ(Heron("run tail.toml --csv tonal.csv --terms loading,thickness --threads 2"), 0) << err_;
+  const std::vector<std::string> all = Lines("all.csv"), tonal = Lines("tonal.csv");
+  ASSERT_EQ(all.size(), 4u);
+  ASSERT_EQ(tonal.size(), 4u);
+  ASSERT_NE(all[0].find("sel_a_rotor2_db"), std::string::npos) << all[0];
+  ASSERT_EQ(all[0], tonal[0]);
+  // Columns: 4 sel_a, 5 sel_z, then 14-17 rotor 1's and 18-21 rotor 2's four levels.
+  auto energy = [](double db) { return std::pow(10.0, db / 10.0); };
+  for (std::size_t i = 1; i < all.size(); ++i) {
+    SCOPED_TRACE(all[i]);
+    const std::vector<double> a = Fields(all[i]), t = Fields(tonal[i]);
+    ASSERT_EQ(a.size(), 22u);
+    ASSERT_EQ(t.size(), 22u);
+    for (const std::vector<double>* v : {&a, &t}) {
+      const std::vector<double>& f = *v;
+      EXPECT_NEAR(energy(f[14]) + energy(f[18]), energy(f[4]), 1e-9 * energy(f[4])) << "SEL_A";
+      EXPECT_NEAR(energy(f[15]) + energy(f[19]), energy(f[5]), 1e-9 * energy(f[5])) << "SEL_Z";
+    }
+    EXPECT_GT(a[14], t[14] + 20.0) << "the main rotor's broadband in its SEL_A";
+    if (i == 1) {
+      EXPECT_NEAR(a[18], t[18], 1e-9) << "the centre microphone, in the tail rotor's disk plane";
+    } else {
+      EXPECT_GT(a[18], t[18] + 3.0) << "the tail rotor's broadband in its SEL_A";
+    }
+  }
+}
+
 TEST_F(FlyoverCli, HistoryHasThePinnedHeaderAndTheStepsTheExposureWasComputedFrom) {
   // Observer 1 is a listed point (evaluated per observer and time), 114 the
   // grid point at (0, 0, 0) (served by the hub-relative map). The header
