@@ -46,10 +46,7 @@ int RunFlyoverCommand(RunArguments& args, const Case& rotor_case, const std::str
   for (const auto& sink : owned) sinks.push_back(sink.get());
   // Certification microphones: their EPNL and the flight's level, printed at the end.
   CertificationSummarySink certification;
-  const std::vector<ObserverSet> sets = RunSets(rotor_case);
-  const bool certifying = !args.quiet && std::any_of(sets.begin(), sets.end(), [](const ObserverSet& s) {
-    return s.certification.has_value();
-  });
+  const bool certifying = !args.quiet && HasCertificationMicrophones(rotor_case);
   if (certifying) sinks.push_back(&certification);
   // For tests and scripts: the chunk of the stream (outputs do not depend on it).
   if (const char* chunk = std::getenv("HERON_FLYOVER_CHUNK_POINTS"); chunk != nullptr && *chunk != '\0')

@@ -297,6 +297,7 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
     if (result.root) {
       PrintEpilogue(default_output ? args.hdf5_path : "", args.options.as_printed, result.summary_line,
                     result.summary.convergence.criterion);
+      if (!args.quiet) std::cerr << result.certification_report;
     }
     // Snapshot and flyover runs alike: exit 3 when the criterion failed.
     if (Converged(args.options.mode, result.summary.convergence)) return 0;

@@ -1,5 +1,6 @@
 #include "heron/flyover/certification.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -15,6 +16,11 @@ double CertificationLevel(std::span<const double, 3> epnl_db) {
     sum += e;
   }
   return sum / 3.0;  // an arithmetic mean of levels, not an energy mean
+}
+
+bool HasCertificationMicrophones(const Case& rotor_case) {
+  const std::vector<ObserverSet> sets = RunSets(rotor_case);
+  return std::any_of(sets.begin(), sets.end(), [](const ObserverSet& s) { return s.certification.has_value(); });
 }
 
 void CertificationSummarySink::WriteBlock(const ExposureBlock& block) {

@@ -17,6 +17,7 @@
 
 #include "heron/loads/case_loads.hpp"
 #include "heron/input/config_reader.hpp"
+#include "heron/flyover/certification.hpp"
 #include "heron/flyover/flyover.hpp"
 #include "heron/operations/operations.hpp"
 #include "heron/run/scheduler.hpp"
@@ -455,6 +456,7 @@ RunResult RunFlyoverOnRanks(MPI_Comm comm, const RunRequest& req, const Case& rc
   result.flyover = true;
   Timings timings;
   FlyoverSummary summary;
+  CertificationSummarySink certification;
   {
     RootOutputs<ExposureSink> outputs;
     result.failure = CaptureFailure([&] {
@@ -462,10 +464,16 @@ RunResult RunFlyoverOnRanks(MPI_Comm comm, const RunRequest& req, const Case& rc
           comm, req, timings,
           [&] { return std::make_unique<FlyoverHdf5Sink>(req.hdf5_path, rc, req.options, req.history, req.compression); },
           [&] { return std::make_unique<FlyoverCsvSink>(req.csv_path, rc); });
+      // Certification microphones: rank 0, which holds every value as every
+      // rank does, keeps their EPNL for the summary the command line prints.
+      const bool certifying = rank == 0 && HasCertificationMicrophones(rc);
+      std::vector<ExposureSink*> sinks = outputs.pointers;
+      if (certifying) sinks.push_back(&certification);
       // Every rank holds every value, so every rank settles K alike.
       FlyoverOptions flyover;
       flyover.settle_sel_a = req.settle_flyover_harmonics;
-      RunFlyover(rc, req.options, outputs.pointers, &summary, outputs.control, flyover);
+      RunFlyover(rc, req.options, sinks, &summary, outputs.control, flyover);
+      if (certifying) result.certification_report = certification.Report();
     });
     // As in RunDistributed: every rank failed alike; the destructors remove
     // the temporary files.

@@ -87,6 +87,7 @@ struct RunResult {
   bool root = false;           // this is rank 0, which prints
   Summary summary;             // the run's, with the convergence over every rank
   std::string summary_line;    // rank 0: the summary with the ranks' shares and timings
+  std::string certification_report;  // rank 0, a flyover with certification microphones: their EPNL
   // A case with [flight] (RunFlyover): exit status 3 when its convergence
   // criterion failed, as in one process and as for a snapshot.
   bool flyover = false;

@@ -25,6 +25,10 @@
 #    (both schedules); --report refused once, exit 2.
 # 9. An operations file (RunOperations on every rank, each flight through
 #    RunFlyover): its CSV byte-identical to one process's.
+# 10. Broadband self-noise (blade rotors): a snapshot map of the trimmed
+#    H-34 large enough for its far-field tables, and the certification
+#    flyover (three microphones, EPNL): datasets and CSV identical to one
+#    process's.
 set -euo pipefail
 serial=$(realpath "$1"); mpi=$(realpath "$2"); work=$3
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -337,6 +341,41 @@ label="np 2 operations file, an output that is an operation's case: exit 2 ($rc)
 label="np 2 operations file, an output that is an operation's case: named"
 check grep -q "found the case of operation pass" ops-refused.log
 label="np 2 operations file, an output that is an operation's case: untouched"; check cmp -s ops-fly.toml ops-fly.orig
+
+# 10. Broadband: the trimmed H-34 with a 41 x 41 ground grid 4000 ft square
+#    (the far-field tables read most of it, the direct sum the rest), and
+#    configs/h34-certification.toml.
+/usr/bin/python3 - "$root/configs/h34-trimmed.toml" bb-map.toml <<'PY'
+import sys
+s = open(sys.argv[1]).read()
+grid = '''
+[[observer_set]]
+name = "ground"
+type = "grid"
+x = [-2000.0, 2000.0]
+y = [-2000.0, 2000.0]
+count = [41, 41]
+height = 0.0
+'''
+at = s.index("\n[")
+open(sys.argv[2], "w").write(s[:at] + "\n" + grid + s[at:])
+PY
+mkdir -p bb-serial bb-mpi cert-serial cert-mpi
+"$serial" run bb-map.toml -o bb-serial/map.h5 --csv bb-serial/map.csv -q --threads 2
+mpirun2 "$mpi" run bb-map.toml -o bb-mpi/map.h5 --csv bb-mpi/map.csv --threads 1 2> bb-map.log
+label="np 2 broadband map: datasets identical to one process (compare_runs.py)"
+check /usr/bin/python3 "$root/tools/compare_runs.py" bb-serial bb-mpi
+label="np 2 broadband map: groups and root attributes identical (h5diff)"; check same_file bb-serial/map.h5 bb-mpi/map.h5
+label="np 2 broadband map --csv: byte-identical to one process"; check cmp bb-serial/map.csv bb-mpi/map.csv
+label="np 2 broadband map: broadband in the terms"; check grep -q "terms loading, thickness, broadband" bb-map.log
+cert="$root/configs/h34-certification.toml"
+"$serial" run "$cert" -o cert-serial/cert.h5 --csv cert-serial/cert.csv -q --threads 2
+mpirun2 "$mpi" run "$cert" -o cert-mpi/cert.h5 --csv cert-mpi/cert.csv --threads 1 2> cert-mpi.log
+label="np 2 certification flyover: datasets identical to one process (compare_runs.py)"
+check /usr/bin/python3 "$root/tools/compare_runs.py" cert-serial cert-mpi
+label="np 2 certification flyover --csv: byte-identical to one process"; check cmp cert-serial/cert.csv cert-mpi/cert.csv
+label="np 2 certification flyover: the certification level printed once"
+check [ "$(grep -c "certification level" cert-mpi.log)" -eq 1 ]
 
 for f in *.log; do echo "--- $f"; cat "$f"; done
 echo "tests/mpi/run.sh: $failures failure(s)"

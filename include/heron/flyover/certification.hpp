@@ -27,6 +27,10 @@ struct CertificationMicrophones {
   std::array<Exposure, 3> exposures{};
 };
 
+// Whether a run of rotor_case has a certification set (whose summary the
+// command line prints at the end).
+bool HasCertificationMicrophones(const Case& rotor_case);
+
 // Keeps what the run hands its sinks of every certification set.
 class CertificationSummarySink final : public ExposureSink {
  public:
