@@ -141,8 +141,13 @@ struct Layout {
   double azimuth_step = 0.0;
   std::vector<int> inner_rows;
   int azimuth_stride = 1;
-  bool south_pole = false;
 };
+
+// The poles are one direction for every azimuth: row i of `rows` polar
+// nodes is one where it is the first, or the last at pi.
+bool IsPoleRow(int i, int rows, double polar_max) {
+  return i == 0 || (i == rows - 1 && std::abs(polar_max - kPi) < 1e-12);
+}
 Layout MakeLayout(const BroadbandFarFieldOptions& o) {
   if (!(o.polar_step > 0.0) || !(o.plane_step > 0.0) || !(o.plane_band >= 0.0) || !(o.azimuth_step > 0.0) ||
       !(o.polar_max > 0.0) || o.polar_max > kPi + 1e-12 || !(o.inner_radii > 0.0) ||
@@ -180,7 +185,6 @@ Layout MakeLayout(const BroadbandFarFieldOptions& o) {
   if (l.inner_rows.back() != np - 1) l.inner_rows.push_back(np - 1);
   l.azimuth_stride =
       l.azimuth_nodes % o.inner_stride == 0 && l.azimuth_nodes / o.inner_stride >= 4 ? o.inner_stride : 1;
-  l.south_pole = std::abs(o.polar_max - kPi) < 1e-12;
   return l;
 }
 
@@ -220,10 +224,32 @@ bool BroadbandFarFieldReads(const RotorBroadband& t, const BroadbandFarFieldOpti
 
 namespace {
 
-// The poles are one direction for every azimuth: row i of the polar nodes
-// is one where it is the first, or the last at pi.
-bool IsPole(const BroadbandFarField& f, int i) {
-  return i == 0 || (i == f.polar_nodes - 1 && std::abs(f.polar_max - kPi) < 1e-12);
+bool IsPole(const BroadbandFarField& f, int i) { return IsPoleRow(i, f.polar_nodes, f.polar_max); }
+
+// Fills one grid's nodes `nodes` (row * azimuths + k) in parallel, each by
+// `fill(node, scratch, ms, out)` into its own nv slots of `values`, then
+// marks them filled; a pole's node 0 stands for its row (`pole_row(row)`),
+// copied to every azimuth.
+template <typename PoleRow, typename Fill>
+void FillGrid(const BroadbandFarField& f, const std::vector<std::size_t>& nodes, std::size_t azimuths,
+              std::size_t grain, std::vector<double>& values, std::vector<std::uint8_t>& filled, PoleRow&& pole_row,
+              Fill&& fill) {
+  const std::size_t nv = f.Values();
+  const std::size_t per = static_cast<std::size_t>(kSelfNoiseMechanisms) * static_cast<std::size_t>(f.table->bands);
+  ParallelFor(nodes.size(), grain, [&](const IndexRange& range) {
+    RotorBroadbandScratch w;
+    std::vector<double> ms(per);
+    for (std::size_t d = range.begin(); d != range.end(); ++d) fill(nodes[d], w, ms, values.data() + nodes[d] * nv);
+  });
+  for (std::size_t node : nodes) {
+    filled[node] = 1;
+    const std::size_t row = node / azimuths;
+    if (!pole_row(row)) continue;
+    for (std::size_t k = 1; k < azimuths; ++k) {
+      std::copy_n(values.data() + row * azimuths * nv, nv, values.data() + (row * azimuths + k) * nv);
+      filled[row * azimuths + k] = 1;
+    }
+  }
 }
 
 // Fills the reference distance's nodes `far` (i * azimuth_nodes + k) and
@@ -234,50 +260,24 @@ bool IsPole(const BroadbandFarField& f, int i) {
 void FillNodes(BroadbandFarField& f, const std::vector<std::size_t>& far, const std::vector<std::size_t>& inner) {
   const RotorBroadband& t = *f.table;
   const std::size_t nv = f.Values();
-  const std::size_t per = static_cast<std::size_t>(kSelfNoiseMechanisms) * static_cast<std::size_t>(t.bands);
   const std::size_t na = static_cast<std::size_t>(f.azimuth_nodes), ni = static_cast<std::size_t>(f.inner_azimuth_nodes);
-  ParallelFor(far.size(), 4, [&](const IndexRange& range) {
-    RotorBroadbandScratch w;
-    std::vector<double> ms(per);
-    for (std::size_t d = range.begin(); d != range.end(); ++d) {
-      const std::size_t node = far[d];
-      const Vec3 n = Direction(f.polar[node / na], static_cast<double>(node % na) * f.azimuth_step);
-      LogR2Bands(t, n, f.reference_distance, f.far_subset, f.channels, w, ms, f.log_r2_ms.data() + node * nv);
-    }
-  });
-  for (std::size_t node : far) {
-    f.far_filled[node] = 1;
-    const std::size_t i = node / na;
-    if (!IsPole(f, static_cast<int>(i))) continue;
-    for (std::size_t k = 1; k < na; ++k) {
-      std::copy_n(f.log_r2_ms.data() + i * na * nv, nv, f.log_r2_ms.data() + (i * na + k) * nv);
-      f.far_filled[i * na + k] = 1;
-    }
-  }
-  ParallelFor(inner.size(), 2, [&](const IndexRange& range) {
-    RotorBroadbandScratch w;
-    std::vector<double> ms(per);
-    for (std::size_t d = range.begin(); d != range.end(); ++d) {
-      const std::size_t node = inner[d];
-      const std::size_t i = static_cast<std::size_t>(f.inner_rows[node / ni]);
-      const std::size_t k = (node % ni) * static_cast<std::size_t>(f.inner_azimuth_stride);
-      double* out = f.inner_correction.data() + node * nv;
-      LogR2Bands(t, Direction(f.polar[i], static_cast<double>(k) * f.azimuth_step), f.inner_distance, f.inner_subset,
-                 f.channels, w, ms, out);
-      // The correction from the reference distance's value at the same node.
-      const double* ref = f.log_r2_ms.data() + (i * na + k) * nv;
-      for (std::size_t b = 0; b < nv; ++b) out[b] -= ref[b];
-    }
-  });
-  for (std::size_t node : inner) {
-    f.inner_filled[node] = 1;
-    const std::size_t row = node / ni;
-    if (!IsPole(f, f.inner_rows[row])) continue;
-    for (std::size_t k = 1; k < ni; ++k) {
-      std::copy_n(f.inner_correction.data() + row * ni * nv, nv, f.inner_correction.data() + (row * ni + k) * nv);
-      f.inner_filled[row * ni + k] = 1;
-    }
-  }
+  FillGrid(
+      f, far, na, 4, f.log_r2_ms, f.far_filled, [&](std::size_t i) { return IsPole(f, static_cast<int>(i)); },
+      [&](std::size_t node, RotorBroadbandScratch& w, std::vector<double>& ms, double* out) {
+        const Vec3 n = Direction(f.polar[node / na], static_cast<double>(node % na) * f.azimuth_step);
+        LogR2Bands(t, n, f.reference_distance, f.far_subset, f.channels, w, ms, out);
+      });
+  FillGrid(
+      f, inner, ni, 2, f.inner_correction, f.inner_filled, [&](std::size_t row) { return IsPole(f, f.inner_rows[row]); },
+      [&](std::size_t node, RotorBroadbandScratch& w, std::vector<double>& ms, double* out) {
+        const std::size_t i = static_cast<std::size_t>(f.inner_rows[node / ni]);
+        const std::size_t k = (node % ni) * static_cast<std::size_t>(f.inner_azimuth_stride);
+        LogR2Bands(t, Direction(f.polar[i], static_cast<double>(k) * f.azimuth_step), f.inner_distance,
+                   f.inner_subset, f.channels, w, ms, out);
+        // The correction from the reference distance's value at the same node.
+        const double* ref = f.log_r2_ms.data() + (i * na + k) * nv;
+        for (std::size_t b = 0; b < nv; ++b) out[b] -= ref[b];
+      });
 }
 
 // The node that stands for reference node `node` (a pole's row: its node 0).
@@ -390,9 +390,10 @@ double BroadbandFarFieldCost(const RotorBroadband& t, const BroadbandFarFieldOpt
            (last_pole ? 1 : 0);
   };
   const double blades = static_cast<double>(std::max(1, t.blades));
-  const double far = directions(np, l.azimuth_nodes, true, l.south_pole) / (o.far_subset.one_blade ? blades : 1.0);
+  const bool south_pole = IsPoleRow(np - 1, np, o.polar_max);
+  const double far = directions(np, l.azimuth_nodes, true, south_pole) / (o.far_subset.one_blade ? blades : 1.0);
   const double inner = directions(static_cast<int>(l.inner_rows.size()), l.azimuth_nodes / l.azimuth_stride, true,
-                                  l.south_pole) /
+                                  south_pole) /
                        (o.inner_subset.one_blade ? blades : 1.0);
   return far + inner;
 }
