@@ -11,6 +11,29 @@
 #include "heron/levels/noy.hpp"
 
 namespace heron {
+namespace {
+
+// The 0.5 s records (numbered from t = 0) a step held over [t_start,
+// t_end) touches: floor(t_start / 0.5) to ceil(t_end / 0.5) - 1, by
+// truncation (exact below 2^52 records; std::floor and std::ceil are calls
+// on the baseline instruction set, two per step of every history).
+struct RecordSpan {
+  long first = 0, last = -1;
+};
+RecordSpan RecordsOfStep(double t_start, double t_end) {
+  const double a = t_start / kEpnlRecordS, b = t_end / kEpnlRecordS;
+  long first = static_cast<long>(a), last = static_cast<long>(b);
+  if (a < static_cast<double>(first)) --first;  // floor
+  if (b > static_cast<double>(last)) ++last;    // ceil
+  return {first, last - 1};
+}
+// The time (s) of [t_start, t_end) within record r.
+double OverlapWithRecord(double t_start, double t_end, long r) {
+  return std::min(t_end, kEpnlRecordS * static_cast<double>(r + 1)) -
+         std::max(t_start, kEpnlRecordS * static_cast<double>(r));
+}
+
+}  // namespace
 
 PnltRecord PnltOfSpectrum(std::span<const double, kCertificationBands> spl_db, Aircraft aircraft) {
   PnltRecord r;
@@ -92,13 +115,11 @@ Epnl EffectivePerceivedNoiseLevel(std::span<const double> pnlt, std::span<const 
 void AddStepToBandRecords(double t_end, double dt, std::span<const float> band_ms, BandRecords& records) {
   if (!(dt > 0.0)) return;
   const double t_start = t_end - dt;
-  const long r0 = static_cast<long>(std::floor(t_start / kEpnlRecordS));
-  const long r1 = static_cast<long>(std::ceil(t_end / kEpnlRecordS)) - 1;
+  const RecordSpan span = RecordsOfStep(t_start, t_end);
   constexpr std::size_t nb = kCertificationBands;
-  if (records.mean_square_pa2.empty()) records.first = r0;
-  for (long r = std::max(r0, records.first); r <= r1; ++r) {
-    const double overlap = std::min(t_end, kEpnlRecordS * static_cast<double>(r + 1)) -
-                           std::max(t_start, kEpnlRecordS * static_cast<double>(r));
+  if (records.mean_square_pa2.empty()) records.first = span.first;
+  for (long r = std::max(span.first, records.first); r <= span.last; ++r) {
+    const double overlap = OverlapWithRecord(t_start, t_end, r);
     if (!(overlap > 0.0)) continue;
     const std::size_t at = static_cast<std::size_t>(r - records.first) * nb;
     if (records.mean_square_pa2.size() < at + nb) records.mean_square_pa2.resize(at + nb, 0.0);
@@ -148,24 +169,33 @@ HistoryEpnl EpnlOfRecords(std::size_t n, long first, Fill&& fill, Bound&& bound,
     noy[r] = TotalNoyAndLevelsOfMeanSquares(std::span<const double, nb>(ms.data() + r * nb, nb),
                                             std::span<double, nb>(spl.data() + r * nb, nb));
   };
+  // A record's PNL and its tone correction (Annex 16 App 2 §4.3), summed first.
+  const auto correct = [&](std::size_t r) {
+    if (exact[r]) return;
+    sum(r);
+    exact[r] = 1;
+    pnl[r] = PnlOfNoy(noy[r]);
+    if (std::isfinite(pnl[r]))
+      c_max[r] = ToneCorrectionMaxDb(std::span<const double, nb>(spl.data() + r * nb, nb), aircraft);
+    pnlt[r] = pnl[r] + c_max[r];
+  };
   // PNL = 40 + (10 / lg 2) lg N is below `level` where N is below this (less
   // 1e-9 of it, far more than PnlOfNoy's rounding): records compared by
   // their N need no logarithm.
   const auto noy_below = [](double level) { return std::exp2((level - 40.0) / 10.0) * (1.0 - 1e-9); };
-  // The largest PNL: the record of the largest bound first, then every
-  // record whose bound reaches within 10 + 20/3 dB of it (2e-9: the
-  // rounding of the bounds); the others are below max PNL - 10 - 20/3, and
-  // stay -infinity (EffectivePerceivedNoiseLevel reads only records above
-  // PNLTM - 10, and those the window's ends and band sharing read, which
-  // are summed below).
+  // The largest PNL: the record of the largest bound first, corrected, then
+  // every record whose bound reaches within 10 + 20/3 dB of its PNLT (2e-9:
+  // the rounding of the bounds). PNLTM is at least that PNLT, so the others
+  // are below PNLTM - 10 whatever their tone correction, and stay -infinity
+  // (EffectivePerceivedNoiseLevel reads only records above PNLTM - 10, and
+  // those the window's ends and band sharing read, which are summed below).
   std::size_t top = 0;
   for (std::size_t r = 1; r < n; ++r)
     if (bound(r) > bound(top)) top = r;
   if (!(bound(top) > 0.0)) return out;  // no record has any noy
-  sum(top);
+  correct(top);
   // The reach as a total noy: PNL = 40 + (10 / lg 2) lg N, N = 2^((PNL - 40) / 10).
-  const double pnl_top = PnlOfNoy(noy[top]);
-  const double reach = std::isfinite(pnl_top) ? std::exp2((pnl_top - 10.0 - 20.0 / 3.0 - 2e-9 - 40.0) / 10.0) : 0.0;
+  const double reach = std::isfinite(pnlt[top]) ? std::exp2((pnlt[top] - 10.0 - 20.0 / 3.0 - 2e-9 - 40.0) / 10.0) : 0.0;
   double noy_max = 0.0;
   for (std::size_t r = 0; r < n; ++r) {
     if (bound(r) > 0.0 && bound(r) >= reach) sum(r);
@@ -184,15 +214,6 @@ HistoryEpnl EpnlOfRecords(std::size_t n, long first, Fill&& fill, Bound&& bound,
   //   end is closer to PNLTM - 10) and within band sharing's +-1 s.
   // So every record left uncorrected is below PNLTM - 10 and outside the
   // records those steps read, whatever its exact PNLT.
-  const auto correct = [&](std::size_t r) {
-    if (exact[r]) return;
-    sum(r);
-    exact[r] = 1;
-    pnl[r] = PnlOfNoy(noy[r]);
-    if (std::isfinite(pnl[r]))
-      c_max[r] = ToneCorrectionMaxDb(std::span<const double, nb>(spl.data() + r * nb, nb), aircraft);
-    pnlt[r] = pnl[r] + c_max[r];
-  };
   constexpr double kCMax = 20.0 / 3.0 + 1e-9;  // the largest tone correction, and rounding
   std::size_t top_pnl = 0;
   for (std::size_t r = 0; r < n; ++r)
@@ -263,65 +284,59 @@ double StepNoyBound(std::span<const float, kCertificationBands> band_ms) {
 
 HistoryEpnl EpnlOfBandSteps(std::span<const BandStep> steps, Aircraft aircraft, EpnlScratch& scratch,
                             std::span<double> pnltm_band_spl_db) {
-  // The records each step overlaps and its weight in them, numbered as
-  // AddStepToBandRecords numbers them (from the first step's first record).
-  std::vector<std::size_t>& step = scratch.step;
-  std::vector<long>& record = scratch.record;
-  std::vector<double>& weight = scratch.weight;
-  step.clear();
-  record.clear();
-  weight.clear();
   // No step with any noy: no record has any (each is a weighted mean of its steps).
   if (std::none_of(steps.begin(), steps.end(), [](const BandStep& b) { return b.dt_s > 0.0 && b.noy_bound > 0.0; }))
     return {};
+  // One pass over the steps: the records each overlaps and its weight in
+  // them, numbered as AddStepToBandRecords numbers them (from the first
+  // step's first record), and each record's bound, the sum of its steps'
+  // noy bounds in step order.
+  std::vector<EpnlScratch::StepInRecord>& pairs = scratch.pairs;
+  std::vector<double>& bounds = scratch.bound;
+  pairs.clear();
+  bounds.clear();
   long first = 0;
-  std::size_t n = 0;
   bool ordered = true;  // steps in time order give their records in order: no sort
   for (std::size_t s = 0; s < steps.size(); ++s) {
     const double t_end = steps[s].t_end_s, dt = steps[s].dt_s;
     if (!(dt > 0.0)) continue;
     const double t_start = t_end - dt;
-    const long r0 = static_cast<long>(std::floor(t_start / kEpnlRecordS));
-    const long r1 = static_cast<long>(std::ceil(t_end / kEpnlRecordS)) - 1;
-    if (record.empty() && n == 0) first = r0;
-    for (long r = std::max(r0, first); r <= r1; ++r) {
-      const double overlap = std::min(t_end, kEpnlRecordS * static_cast<double>(r + 1)) -
-                             std::max(t_start, kEpnlRecordS * static_cast<double>(r));
+    const RecordSpan span = RecordsOfStep(t_start, t_end);
+    if (pairs.empty() && bounds.empty()) first = span.first;
+    for (long r = std::max(span.first, first); r <= span.last; ++r) {
+      const double overlap = OverlapWithRecord(t_start, t_end, r);
       if (!(overlap > 0.0)) continue;
-      ordered = ordered && (record.empty() || r - first >= record.back());
-      step.push_back(s);
-      record.push_back(r - first);
-      weight.push_back(overlap / kEpnlRecordS);
-      n = std::max(n, static_cast<std::size_t>(r - first) + 1);
+      const std::size_t at = static_cast<std::size_t>(r - first);
+      ordered = ordered && (pairs.empty() || at >= pairs.back().record);
+      pairs.push_back({s, at, overlap / kEpnlRecordS});
+      if (bounds.size() <= at) bounds.resize(at + 1, 0.0);
+      bounds[at] += steps[s].noy_bound;
     }
   }
-  // Each record's steps in time order (a counting sort keeps it, where the
-  // steps were not in order), and its bound: the sum of its steps' noy bounds.
+  const std::size_t n = bounds.size();
+  // Each record's pairs in time order: a run of `pairs` where the steps came
+  // in order, else a counting sort (stable: a record's steps keep their order).
   std::vector<std::size_t>& start = scratch.start;
   start.assign(n + 1, 0);
-  for (long r : record) ++start[static_cast<std::size_t>(r) + 1];
+  for (const EpnlScratch::StepInRecord& p : pairs) ++start[p.record + 1];
   for (std::size_t r = 0; r < n; ++r) start[r + 1] += start[r];
-  std::vector<double>& bounds = scratch.bound;
-  std::vector<std::size_t>& order = scratch.order;
-  bounds.assign(n, 0.0);
-  order.resize(step.size());
-  if (ordered) {
-    for (std::size_t k = 0; k < step.size(); ++k) order[k] = k;
-  } else {
+  const EpnlScratch::StepInRecord* by_record = pairs.data();
+  if (!ordered) {
     std::vector<std::size_t>& next = scratch.next;
+    std::vector<EpnlScratch::StepInRecord>& sorted = scratch.sorted;
     next.assign(start.begin(), start.end() - 1);
-    for (std::size_t k = 0; k < step.size(); ++k) order[next[static_cast<std::size_t>(record[k])]++] = k;
+    sorted.resize(pairs.size());
+    for (const EpnlScratch::StepInRecord& p : pairs) sorted[next[p.record]++] = p;
+    by_record = sorted.data();
   }
-  for (std::size_t k = 0; k < step.size(); ++k) bounds[static_cast<std::size_t>(record[k])] += steps[step[k]].noy_bound;
   constexpr std::size_t nb = kCertificationBands;
   return EpnlOfRecords(
       n, first,
       [&](std::size_t r, double* ms) {
         std::fill_n(ms, nb, 0.0);
         for (std::size_t j = start[r]; j < start[r + 1]; ++j) {
-          const std::size_t k = order[j];
-          const float* band = steps[step[k]].band_mean_square_pa2;
-          const double w = weight[k];
+          const float* band = steps[by_record[j].step].band_mean_square_pa2;
+          const double w = by_record[j].weight;
           for (std::size_t i = 0; i < nb; ++i) ms[i] += w * band[i];
         }
       },

@@ -86,10 +86,16 @@ struct HistoryEpnl {
   long max_record = -1;  // PNLTM's record, 0-based within `records` (-1: none): its spectrum is the band spectrum at PNLTM
 };
 struct EpnlScratch {
-  std::vector<double> noy, pnl, pnlt, c_max, dt, spl_db, mean_square_pa2, weight, bound;
+  // A step's part in a record (EpnlOfBandSteps): the step, the record, the
+  // fraction of the record it holds.
+  struct StepInRecord {
+    std::size_t step = 0, record = 0;
+    double weight = 0.0;
+  };
+  std::vector<double> noy, pnl, pnlt, c_max, dt, spl_db, mean_square_pa2, bound;
   std::vector<char> exact, summed;
-  std::vector<std::size_t> step, start, order, next;
-  std::vector<long> record;
+  std::vector<std::size_t> start, next;
+  std::vector<StepInRecord> pairs, sorted;
 };
 HistoryEpnl EpnlOfBandRecords(const BandRecords& records, Aircraft aircraft, EpnlScratch& scratch);
 
