@@ -497,6 +497,34 @@ TEST(BandSteps, EpnlOfStepsIsThatOfEveryRecordSummedBitForBit) {
   }
 }
 
+TEST(BandSteps, StepsOutOfTimeOrderGiveTheRecordsTheyAddUpTo) {
+  // Steps given out of time order (the first still the earliest, so no
+  // record is cut): each record sums its steps in the order given, as
+  // AddStepToBandRecords does over the same sequence, bit for bit.
+  std::vector<double> t_end, dt;
+  const std::vector<std::vector<float>> bands = HistorySteps(t_end, dt, 95.0);
+  std::vector<std::size_t> order(bands.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::reverse(order.begin() + 1, order.end());
+  BandRecords records;
+  std::vector<BandStep> steps;
+  for (std::size_t k : order) {
+    AddStepToBandRecords(t_end[k], dt[k], bands[k], records);
+    steps.push_back({t_end[k], dt[k], bands[k].data(),
+                     StepNoyBound(std::span<const float, kCertificationBands>(bands[k].data(), kCertificationBands))});
+  }
+  EpnlScratch a, b;
+  const HistoryEpnl full = EpnlOfBandRecords(records, Aircraft::kHelicopter, a);
+  std::vector<double> at_pnltm(kCertificationBands);
+  const HistoryEpnl fast = EpnlOfBandSteps(steps, Aircraft::kHelicopter, b, at_pnltm);
+  ASSERT_TRUE(std::isfinite(full.epnl_db));
+  EXPECT_EQ(fast.epnl_db, full.epnl_db);
+  EXPECT_EQ(fast.pnltm_db, full.pnltm_db);
+  EXPECT_EQ(fast.t_pnltm_s, full.t_pnltm_s);
+  EXPECT_EQ(fast.max_record, full.max_record);
+  EXPECT_FALSE(b.sorted.empty()) << "the records' steps were sorted";
+}
+
 TEST(BandRecords, NoNoisinessAnywhereIsNoEpnl) {
   BandRecords records;
   std::vector<float> step(kCertificationBands, 1e-12f);  // far below every SPL(d)
