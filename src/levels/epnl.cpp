@@ -296,24 +296,25 @@ HistoryEpnl EpnlOfBandSteps(std::span<const BandStep> steps, Aircraft aircraft, 
   pairs.clear();
   bounds.clear();
   long first = 0;
+  std::size_t n = 0;    // records (bounds grows ahead of it, by doubling)
   bool ordered = true;  // steps in time order give their records in order: no sort
   for (std::size_t s = 0; s < steps.size(); ++s) {
     const double t_end = steps[s].t_end_s, dt = steps[s].dt_s;
     if (!(dt > 0.0)) continue;
     const double t_start = t_end - dt;
     const RecordSpan span = RecordsOfStep(t_start, t_end);
-    if (pairs.empty() && bounds.empty()) first = span.first;
+    if (pairs.empty() && n == 0) first = span.first;
     for (long r = std::max(span.first, first); r <= span.last; ++r) {
       const double overlap = OverlapWithRecord(t_start, t_end, r);
       if (!(overlap > 0.0)) continue;
       const std::size_t at = static_cast<std::size_t>(r - first);
       ordered = ordered && (pairs.empty() || at >= pairs.back().record);
       pairs.push_back({s, at, overlap / kEpnlRecordS});
-      if (bounds.size() <= at) bounds.resize(at + 1, 0.0);
+      if (bounds.size() <= at) bounds.resize(std::max(at + 1, 2 * bounds.size()), 0.0);
       bounds[at] += steps[s].noy_bound;
+      n = std::max(n, at + 1);
     }
   }
-  const std::size_t n = bounds.size();
   // Each record's pairs in time order: a run of `pairs` where the steps came
   // in order, else a counting sort (stable: a record's steps keep their order).
   std::vector<std::size_t>& start = scratch.start;
