@@ -6,6 +6,7 @@
 #   thread_ratio     2 threads / 1 thread on the 100 x 100 grid, median of alternating pairs
 #   loads_bench      BM_TrimRotor/<inflow> (72 azimuths x 20 elements), BM_TrimRotorHoverSwirl, BM_AxialStations, BM_TrimVehicle
 #   broadband_bench  BM_SectionSpectrum, BM_RotorSelfNoise/<E>/<A> (self-noise per observer)
+#   flyover_table_probe  a flyover's broadband tables against the direct sum (accuracy, not speed)
 # bench_main.cpp picks the kernels' SIMD level from HERON_SIMD (unset: the best).
 # heron1_1969_baseline.cpp re-implements the 1969 algorithm in C++ (a check
 # and kernel_bench's reference, not library code); the 1969 program itself is
@@ -26,3 +27,8 @@ target_link_libraries(memory_probe PRIVATE heron_bench_common heron_warnings)
 
 add_executable(thread_ratio thread_ratio.cpp)
 target_link_libraries(thread_ratio PRIVATE heron_bench_common heron_warnings)
+
+# What the far-field tables cost a flyover map's levels against the direct
+# sum (docs/BROADBAND.md): flyover_table_probe CASE.toml [harmonics [threads]].
+add_executable(flyover_table_probe flyover_table_probe.cpp)
+target_link_libraries(flyover_table_probe PRIVATE heron_bench_common heron_warnings)

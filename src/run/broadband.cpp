@@ -69,13 +69,12 @@ void PrepareSnapshotFarFields(BroadbandStage& stage, const Case& rc, const std::
     far.near_radii = 11.0;
     // Nearer the horizontal than 3 degrees the table is not validated
     // (docs/BROADBAND.md, "In snapshot maps"); from there to 5 degrees its
-    // polar step is 0.625 degrees and to 15 degrees 1.25, the sum's narrow
-    // minimum about the disk's plane being sharper than the flyovers' 2.5
-    // degrees resolve.
+    // polar step is the options' 0.625 degrees, as the flyovers', and to 15
+    // degrees 1.25 (the flyovers' 2.5), the sum's narrow minimum about the
+    // disk's plane being sharper than that resolves at a map's nearer
+    // observers.
     far.plane_direct = 3.0 * kDeg;
     far.plane_step = 1.25 * kDeg;
-    far.plane_fine_band = 5.0 * kDeg;
-    far.plane_fine_step = 0.625 * kDeg;
     far.plane_fine_near_radii = 20.0;
     // The image observers are below the ground, lower still.
     far.polar_max = highest <= rc.rotors[h].hub_position[2] ? 90.0 * kDeg : 180.0 * kDeg;

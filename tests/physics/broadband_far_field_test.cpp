@@ -193,6 +193,7 @@ TEST(BroadbandFarField, BadStepsAreRefused) {
   EXPECT_THROW(PrepareBroadbandFarField(Table(), o), std::invalid_argument);
   o = {};
   o.plane_fine_band = 5.0 * kRadPerDeg;  // a fine band without its step
+  o.plane_fine_step = 0.0;
   EXPECT_THROW(PrepareBroadbandFarField(Table(), o), std::invalid_argument);
 }
 
@@ -204,6 +205,7 @@ TEST(BroadbandFarField, TheFineBandHalvesThePolarStepNearThePlane) {
   BroadbandFarFieldOptions o;
   o.polar_max = 0.5 * kPi;
   o.plane_step = 1.25 * kRadPerDeg;
+  o.plane_fine_band = 0.0;  // none (the default has one)
   o.azimuth_step = 90.0 * kRadPerDeg;  // small: only the polar nodes matter here
   BroadbandFarFieldOptions fine = o;
   fine.plane_fine_band = 5.0 * kRadPerDeg;

@@ -146,6 +146,36 @@ TEST(FlyoverBroadband, TheFarFieldTablesAgreeWithTheDirectSumAtEveryPoint) {
     }
 }
 
+// Receivers 0.6 to 3 km to the side of the 150 m pass see the hub 3 to 14
+// degrees above their horizon, where the rotor sum has its narrow minimum
+// about the disk's plane: the tables' 0.625 degree polar step within 5
+// degrees of the plane keeps SEL_A and LASmax within 0.1 dB of the direct sum
+// (found 0.071 at most) and EPNL within 0.2 (found 0.13; its records' tone
+// correction moves in steps). With 2.5 degrees there these receivers read
+// SEL_A 0.28 dB and EPNL 1.5 dB off.
+TEST(FlyoverBroadband, ReceiversSeeingTheHubLowReadTheTablesNearTheDirectSum) {
+  Case rc = TheCase();
+  rc.observer_sets.clear();
+  rc.observers.clear();
+  for (const Vec3& x : {Vec3{0.0, 600.0, 1.2}, Vec3{0.0, 1200.0, 1.2}, Vec3{-300.0, 1600.0, 1.2},
+                        Vec3{0.0, 2000.0, 1.2}, Vec3{100.0, -3000.0, 1.2}})
+    rc.observers.push_back({x, "far receiver"});
+  const Keep table = Fly(rc, 2), direct = Fly(rc, 2, Terms::kCaseDefault, true);
+  ASSERT_EQ(table.sets.size(), 1u);
+  ASSERT_EQ(table.sets[0].size(), rc.observers.size());
+  int with_epnl = 0;
+  for (std::size_t j = 0; j < rc.observers.size(); ++j) {
+    const Exposure &a = table.sets[0][j], &b = direct.sets[0][j];
+    EXPECT_NEAR(a.sel_a_db, b.sel_a_db, 0.1) << "observer " << j;
+    EXPECT_NEAR(a.lasmax_db, b.lasmax_db, 0.1) << "observer " << j;
+    ASSERT_EQ(std::isfinite(a.epnl_db), std::isfinite(b.epnl_db)) << "observer " << j;
+    if (!std::isfinite(b.epnl_db)) continue;
+    ++with_epnl;
+    EXPECT_NEAR(a.epnl_db, b.epnl_db, 0.2) << "observer " << j;
+  }
+  EXPECT_GE(with_epnl, 3) << "the case should give EPNL out to 2 km";
+}
+
 TEST(FlyoverBroadband, TheTonalCompanionIsTheHarmonicsAlone) {
   const Case& rc = TheCase();
   const Keep with = Fly(rc, 2), tonal = Fly(rc, 2, Terms::kLoadingAndThickness);

@@ -26,13 +26,15 @@
 // degrees from the horizontal, within 0.35 dB per band of the direct sum at
 // 11 R and 0.25 dB from 15 R out. Nearer the horizontal the sum has a narrow
 // minimum about the disk's plane (D_h vanishes in each element's own plane),
-// which the default 2.5 degree polar step there does not resolve: on a
-// ground map of the H-34 the table read 0.58 dB off the direct sum in the
-// bands' sum 3-5 degrees from the horizontal and 2.5 dB below 3; with
-// plane_step 1.25 degrees 0.10 dB from 5 degrees out, 0.21 at 3-5, and
-// still 1 to 6 dB below 3; with 0.625 degrees within 5 of the horizontal
-// (plane_fine_step) 0.12 at 3-5 from 20 R out (docs/BROADBAND.md, "In
-// snapshot maps"). The minimum itself, 0.5-1 degree wide and up to 10 dB
+// which a 2.5 degree polar step there does not resolve: on a ground map of
+// the H-34 the table read 0.58 dB off the direct sum in the bands' sum 3-5
+// degrees from the horizontal and 2.5 dB below 3; with plane_step 1.25
+// degrees 0.10 dB from 5 degrees out, 0.21 at 3-5, and still 1 to 6 dB
+// below 3; with 0.625 degrees within 5 of the horizontal (plane_fine_step,
+// the default) 0.12 at 3-5 from 20 R out (docs/BROADBAND.md, "In snapshot
+// maps"). A flyover's exposures, integrated over the pass, are less
+// sensitive: with the default steps its SEL_A within 0.09 dB of the direct
+// sum at every elevation (docs/BROADBAND.md, "In flyovers"). The minimum itself, 0.5-1 degree wide and up to 10 dB
 // deep within 2 degrees of the plane, no step tried resolves. An observer
 // nearer than `near_radii` R on either path, or outside the tabulated
 // polar range, is summed directly (ReceivedRotorBroadband), so the result
@@ -66,12 +68,15 @@ struct BroadbandFarFieldOptions {
   double plane_band = 15.0 * 3.14159265358979323846 / 180.0;  // rad
   // Within plane_fine_band (< plane_band; 0: none) of the horizontal the
   // polar step is plane_fine_step, the minimum's flanks being steeper
-  // there, and observers seen there on either path nearer than
-  // plane_fine_near_radii R are summed directly (the two distances' 1 / r
-  // term resolves the minimum's shift with distance less well near the
-  // rotor).
-  double plane_fine_band = 0.0;        // rad
-  double plane_fine_step = 0.0;        // rad
+  // there (2.5 degrees left a flyover map's SEL_A 0.4-0.6 dB and EPNL up to
+  // 0.9 dB off the direct sum where receivers see the hub within 6 degrees
+  // of the horizontal; 0.625 within 5 degrees, 0.09 and 0.16:
+  // docs/BROADBAND.md), and observers seen there on either path nearer
+  // than plane_fine_near_radii R are summed directly (the two distances'
+  // 1 / r term resolves the minimum's shift with distance less well near
+  // the rotor).
+  double plane_fine_band = 5.0 * 3.14159265358979323846 / 180.0;    // rad
+  double plane_fine_step = 0.625 * 3.14159265358979323846 / 180.0;  // rad
   double plane_fine_near_radii = 0.0;  // r_e / R
   // The polar range tabulated, [0, polar_max] rad from the downward
   // vertical: pi / 2 where every observer is at or below the hub, pi for
