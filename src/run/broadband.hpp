@@ -37,7 +37,7 @@ void PrepareBroadbandFarFields(BroadbandStage& stage, const BroadbandFarFieldOpt
 
 // A snapshot run's tables: per rotor, only where the run's observers (every
 // set's) that the table would read (BroadbandFarFieldReads) outnumber its
-// cost in direct sums (BroadbandFarFieldCost: about 1135 for the H-34 of 4
+// cost in direct sums (BroadbandFarFieldCost: about 703 for the H-34 of 4
 // blades, every observer below the hub), and not with RunOptions::broadband_direct;
 // filled only at the nodes those observers read (FillBroadbandFarField). Each
 // mechanism tabulated (the output's per-mechanism bands), the lower half of

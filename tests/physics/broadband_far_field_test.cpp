@@ -199,8 +199,9 @@ TEST(BroadbandFarField, BadStepsAreRefused) {
 
 // The polar nodes of the lower half with the snapshot maps' steps: 5 degrees
 // to 75, 1.25 to 85, 0.625 to 90 (the fine band), and the inner distance's
-// rows every other node with the last kept; without the fine band, 1.25
-// degrees from 75 to 90 (the same nodes as before the fine band existed).
+// rows every fourth node (the default stride) with the last kept; without
+// the fine band, 1.25 degrees from 75 to 90 (the same nodes as before the
+// fine band existed).
 TEST(BroadbandFarField, TheFineBandHalvesThePolarStepNearThePlane) {
   BroadbandFarFieldOptions o;
   o.polar_max = 0.5 * kPi;
@@ -217,7 +218,8 @@ TEST(BroadbandFarField, TheFineBandHalvesThePolarStepNearThePlane) {
   const BroadbandFarField f = PrepareBroadbandFarField(Table(), fine);
   ASSERT_EQ(f.polar.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(f.polar[i] / kRadPerDeg, expected[i], 1e-9) << i;
-  EXPECT_EQ(f.inner_polar.size(), 17u);  // nodes 0, 2, ..., 30 and 31
+  EXPECT_EQ(f.inner_polar.size(), 9u);  // nodes 0, 4, ..., 28 and 31
+  EXPECT_EQ(f.inner_azimuth_nodes, f.azimuth_nodes);  // 4 azimuths: too few to stride
   const BroadbandFarField plain = PrepareBroadbandFarField(Table(), o);
   ASSERT_EQ(plain.polar.size(), 28u);
   for (std::size_t i = 16; i < plain.polar.size(); ++i)

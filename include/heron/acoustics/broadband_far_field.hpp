@@ -14,7 +14,7 @@
 // at observers placed at two emission distances along each direction of a
 // grid in polar angle theta (from the downward vertical -z of the fixed
 // axes) and azimuth phi (from +x toward +y): A from 100 R (blade 1's sum
-// times the blade count), B from 10 R (every blade) on every other node;
+// times the blade count), B from 10 R (every blade) on every fourth node;
 // per direction and band ln(r^2 p^2) summed over the mechanisms.
 // BroadbandFarFieldBands then finds, per observer, the hub's emission
 // point (RetardHub), r_e and n, interpolates both bilinearly in (theta,
@@ -92,8 +92,12 @@ struct BroadbandFarFieldOptions {
   BroadbandSubset far_subset{true};
   BroadbandSubset inner_subset{false};
   // The inner distance's correction on every inner_stride-th node in polar
-  // angle and azimuth (the 1 / r term varies slowly with direction).
-  int inner_stride = 2;
+  // angle and azimuth (the 1 / r term varies slowly with direction: with
+  // every fourth node the far-field test's largest deviation per band from
+  // the direct sum stays under 0.2 dB from 11 R, 0.18 with every other, and
+  // a flyover map's levels move by 0.002 dB at most; every sixth node reads
+  // 0.4-0.7 dB off at 11-15 R: docs/BROADBAND.md, "In flyovers").
+  int inner_stride = 4;
   // Each mechanism's bands tabulated and read (out: mechanism x bands, as
   // ReceivedRotorBroadband's), not their sum (out: bands).
   bool per_mechanism = false;
