@@ -33,7 +33,7 @@
 // below 3; with 0.625 degrees within 5 of the horizontal (plane_fine_step,
 // the default) 0.12 at 3-5 from 20 R out (docs/BROADBAND.md, "In snapshot
 // maps"). A flyover's exposures, integrated over the pass, are less
-// sensitive: with the default steps its SEL_A within 0.09 dB of the direct
+// sensitive: with the default steps its SEL_A within 0.1 dB of the direct
 // sum at every elevation (docs/BROADBAND.md, "In flyovers"). The minimum itself, 0.5-1 degree wide and up to 10 dB
 // deep within 2 degrees of the plane, no step tried resolves. An observer
 // nearer than `near_radii` R on either path, or outside the tabulated
@@ -70,7 +70,7 @@ struct BroadbandFarFieldOptions {
   // polar step is plane_fine_step, the minimum's flanks being steeper
   // there (2.5 degrees left a flyover map's SEL_A 0.4-0.6 dB and EPNL up to
   // 0.9 dB off the direct sum where receivers see the hub within 6 degrees
-  // of the horizontal; 0.625 within 5 degrees, 0.09 and 0.16:
+  // of the horizontal; 0.625 within 5 degrees, 0.1 and 0.17:
   // docs/BROADBAND.md), and observers seen there on either path nearer
   // than plane_fine_near_radii R are summed directly (the two distances'
   // 1 / r term resolves the minimum's shift with distance less well near
