@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "heron/base/error.hpp"
 #include "heron/case/case.hpp"
 #include "heron/flyover/flyover.hpp"
 #include "heron/loads/case_loads.hpp"
@@ -92,12 +93,25 @@ int main(int argc, char** argv) {
   }
   const int harmonics = argc > 2 ? std::atoi(argv[2]) : 10;
   const int threads = argc > 3 ? std::atoi(argv[3]) : 2;
-  const heron::Case rc = heron::LoadCase(argv[1]);
+  heron::Case rc;
+  try {
+    rc = heron::LoadCase(argv[1]);
+  } catch (const heron::InputError& e) {
+    std::fprintf(stderr, "flyover_table_probe: %s\n", e.what());
+    return 2;
+  }
   if (!rc.flight) {
     std::fprintf(stderr, "flyover_table_probe: %s has no [flight]\n", argv[1]);
     return 2;
   }
-  const Keep table = Fly(rc, harmonics, threads, false), direct = Fly(rc, harmonics, threads, true);
+  Keep table, direct;
+  try {
+    table = Fly(rc, harmonics, threads, false);
+    direct = Fly(rc, harmonics, threads, true);
+  } catch (const heron::InputError& e) {
+    std::fprintf(stderr, "flyover_table_probe: %s\n", e.what());
+    return 2;
+  }
   std::vector<Vec3> path;
   for (const auto& leg : rc.flight->Legs()) {
     if (path.empty()) path.push_back(leg.start);
