@@ -1,9 +1,9 @@
 // What the broadband far-field tables cost a flyover map's levels: runs a
 // flyover case twice, the tables as every run reads them and the direct
 // prepared sum at every hub-relative point (FlyoverOptions::broadband_direct),
-// and prints, per band of the closest approach's elevation angle (seen from
-// each receiver, the hub at its lowest on the path), the largest and the
-// median |table - direct| of SEL_A, LASmax and EPNL:
+// and prints, per band of the closest approach's elevation angle (from each
+// receiver to the nearest point of the waypoints' polyline), the largest
+// and the median |table - direct| of SEL_A, LASmax and EPNL:
 //   flyover_table_probe CASE.toml [harmonics [threads]]     (default 10 2)
 // A measurement for docs/BROADBAND.md, not a test: its tolerances live in
 // tests/physics/flyover_broadband_test.cpp.
@@ -49,9 +49,9 @@ Keep Fly(const heron::Case& rc, int harmonics, int threads, bool direct) {
   return keep;
 }
 
-// The smallest elevation of the path above the receiver's horizon at its
-// closest approach: the angle from the receiver to the nearest point of
-// the waypoints' polyline.
+// The elevation of the path above the receiver's horizon at its closest
+// approach: the angle from the receiver to the nearest point of the
+// waypoints' polyline.
 double ClosestElevationDeg(const std::vector<Vec3>& path, const Vec3& x) {
   double best = 1e300, elevation = 90.0;
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {

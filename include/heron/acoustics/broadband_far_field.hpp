@@ -34,8 +34,9 @@
 // the default) 0.12 at 3-5 from 20 R out (docs/BROADBAND.md, "In snapshot
 // maps"). A flyover's exposures, integrated over the pass, are less
 // sensitive: with the default steps its SEL_A within 0.1 dB of the direct
-// sum at every elevation (docs/BROADBAND.md, "In flyovers"). The minimum itself, 0.5-1 degree wide and up to 10 dB
-// deep within 2 degrees of the plane, no step tried resolves. An observer
+// sum at every elevation (docs/BROADBAND.md, "In flyovers"). The minimum
+// itself, 0.5-1 degree wide and up to 10 dB deep within 2 degrees of the
+// plane, no step tried resolves. An observer
 // nearer than `near_radii` R on either path, or outside the tabulated
 // polar range, is summed directly (ReceivedRotorBroadband), so the result
 // is the direct sum's there; so is one seen within `plane_direct` of the
