@@ -14,6 +14,7 @@
 #include <hdf5.h>
 #include <signal.h>
 #include <sys/mount.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -146,6 +147,13 @@ class Robustness : public ::testing::Test {
            info.si_pid == pid;
   }
 
+  // Signals heron's main thread, where the holds wait (RunCase and the
+  // outputs' commit run there). A signal sent to the process may land on a
+  // thread-pool worker asleep in a raw futex; under ThreadSanitizer the
+  // runtime defers the handler until that thread next enters it, which a
+  // sleeping worker never does, and the run hangs.
+  static void Signal(pid_t pid, int sig) { ::syscall(SYS_tgkill, pid, pid, sig); }
+
   // Waits until heron started with a hold says it is holding (it waits
   // there for a signal, so nothing races it); false when it ended first.
   bool WaitUntilHolding(pid_t pid) const {
@@ -246,7 +254,7 @@ TEST_F(Robustness, UnwritableTargetsAreFoundBeforeTheEvaluation) {
   for (const auto& c : cases) {
     const pid_t pid = Start(c.args, "evaluation");
     const bool held = WaitUntilHolding(pid);
-    if (held) ::kill(pid, SIGTERM);
+    if (held) Signal(pid, SIGTERM);
     const Result r = Wait(pid);
     EXPECT_FALSE(held) << c.message << ": found only after the evaluation started";
     EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -320,7 +328,7 @@ TEST_F(Robustness, SigtermDuringTheEvaluationExitsNonZeroAndLeavesNothing) {
   const pid_t pid = Start({"run", kH151, "--csv", "out.csv", "-o", "out.h5"}, "evaluation");
   ASSERT_TRUE(WaitUntilHolding(pid)) << "heron ended before its evaluation: " << Wait(pid).err;
   EXPECT_TRUE(HasTemporary(work())) << "the outputs' temporary files exist during the evaluation";
-  ::kill(pid, SIGTERM);
+  Signal(pid, SIGTERM);
   const Result r = Wait(pid);
   EXPECT_EQ(r.signal, 0) << kNeedsCleanup;
   if (r.signal == 0) {
@@ -353,7 +361,7 @@ TEST_P(RobustnessWhileWriting, SignalRemovesTheTemporaryFile) {
     const pid_t pid = Start({"run", kH151, option, target}, "commit");
     ASSERT_TRUE(WaitUntilHolding(pid)) << "heron ended before committing " << target << ": " << Wait(pid).err;
     EXPECT_TRUE(HasTemporary(work())) << testing::PrintToString(Files(work()));
-    ::kill(pid, sig);
+    Signal(pid, sig);
     const Result r = Wait(pid);
     EXPECT_EQ(r.signal, 0) << kNeedsCleanup;
     if (r.signal == 0) {
