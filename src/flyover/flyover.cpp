@@ -88,7 +88,7 @@ class MeanSquareCollector final : public Sink {
     // none, and by_source is not touched).
     const std::vector<std::string>& sources;
     std::vector<SourceMeanSquares>& by_source;
-    std::vector<double>& noy_bound;
+    std::vector<NoyParts>& noy_bound;
   };
   // `half_a`: also the A-weighted mean squares of each source's first K / 2
   // harmonics (the check of K, flyover/harmonic_count.hpp).
@@ -209,7 +209,7 @@ struct LegPlan {
   std::vector<double> ripple_f, ripple_s;  // the peaks of their ripple's F and S responses, Pa^2
   std::vector<float> bands;  // their certification bands' mean squares, [i * kCertificationBands + b], Pa^2
   std::vector<SourceMeanSquares> by_source;  // two or more rotors: each source's, [i * S + s]
-  std::vector<double> noy_bound;  // per point: StepNoyBound of its bands (the broadband's included)
+  std::vector<NoyParts> noy_bound;  // per point: StepNoyBound of its bands (the broadband's included)
   std::vector<double> ms_a_half;           // with `check`: of the first K / 2 harmonics (and the broadband), Pa^2
   std::vector<double> ms_a_tonal;          // with broadband: the harmonics' A-weighted mean squares alone, Pa^2
   std::optional<HarmonicCapture> capture;  // the harmonics of the points histories read
@@ -436,12 +436,13 @@ void KeepPoints(LegPlan& plan, const LegPlan& previous) {
   for (auto [mine, theirs] : {std::pair{&plan.ms_a, &previous.ms_a}, std::pair{&plan.ms_z, &previous.ms_z},
                               std::pair{&plan.ripple_f, &previous.ripple_f},
                               std::pair{&plan.ripple_s, &previous.ripple_s},
-                              std::pair{&plan.noy_bound, &previous.noy_bound},
                               std::pair{&plan.ms_a_half, &previous.ms_a_half},
                               std::pair{&plan.ms_a_tonal, &previous.ms_a_tonal}}) {
     if (theirs->empty()) continue;  // ms_a_half: only with the check of K; ms_a_tonal: with broadband
     mine->insert(mine->begin(), theirs->begin() + static_cast<std::ptrdiff_t>(from), theirs->end());
   }
+  plan.noy_bound.insert(plan.noy_bound.begin(), previous.noy_bound.begin() + static_cast<std::ptrdiff_t>(from),
+                        previous.noy_bound.end());
   // The certification bands: kCertificationBands a point; the breakdown's S.
   plan.bands.insert(plan.bands.begin(),
                     previous.bands.begin() + static_cast<std::ptrdiff_t>(from * kCertificationBands),
@@ -540,7 +541,7 @@ void EvaluatePlan(const Case& rc, const RunOptions& options, const RunControl& c
   plan.ripple_s.assign(P, 0.0);
   plan.bands.assign(P * kCertificationBands, 0.0f);
   plan.by_source.assign(P * sources.size(), SourceMeanSquares{});
-  plan.noy_bound.assign(P, 0.0);
+  plan.noy_bound.assign(P, NoyParts{});
   if (keep_half) plan.ms_a_half.assign(P, 0.0);
   fs.hub_relative_points += P;
   if (!history_observers.empty()) plan.capture.emplace(HistoryPoints(plan, history_observers));

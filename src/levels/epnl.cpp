@@ -276,27 +276,30 @@ HistoryEpnl EpnlOfBandRecords(const BandRecords& records, Aircraft aircraft, Epn
       [](std::size_t) { return std::numeric_limits<double>::infinity(); }, aircraft, scratch, {});
 }
 
-double StepNoyBound(std::span<const float, kCertificationBands> band_ms) {
+NoyParts StepNoyBound(std::span<const float, kCertificationBands> band_ms) {
   std::array<double, kCertificationBands> raised;
   for (std::size_t i = 0; i < raised.size(); ++i) raised[i] = static_cast<double>(band_ms[i]) * (1.0 + 1e-9);
-  return TotalNoyOfMeanSquares(raised);
+  return NoyPartsOfMeanSquares(raised);
 }
 
 HistoryEpnl EpnlOfBandSteps(std::span<const BandStep> steps, Aircraft aircraft, EpnlScratch& scratch,
                             std::span<double> pnltm_band_spl_db) {
   // No step with any noy: no record has any (each is a weighted mean of its steps).
-  if (std::none_of(steps.begin(), steps.end(), [](const BandStep& b) { return b.dt_s > 0.0 && b.noy_bound > 0.0; }))
+  if (std::none_of(steps.begin(), steps.end(),
+                   [](const BandStep& b) { return b.dt_s > 0.0 && b.noy_bound.sum > 0.0; }))
     return {};
   // One pass over the steps: the records each overlaps and its weight in
   // them, numbered as AddStepToBandRecords numbers them (from the first
-  // step's first record), and each record's bound, the sum of its steps'
-  // noy bounds in step order.
+  // step's first record), and the parts of each record's bound (StepNoyBound):
+  // its steps' largest band noy, and the sum of their sums in step order.
   std::vector<EpnlScratch::StepInRecord>& pairs = scratch.pairs;
-  std::vector<double>& bounds = scratch.bound;
+  std::vector<double>& largest = scratch.bound_largest;
+  std::vector<double>& sums = scratch.bound_sum;
   pairs.clear();
-  bounds.clear();
+  largest.clear();
+  sums.clear();
   long first = 0;
-  std::size_t n = 0;    // records (bounds grows ahead of it, by doubling)
+  std::size_t n = 0;    // records (largest and sums grow ahead of it, by doubling)
   bool ordered = true;  // steps in time order give their records in order: no sort
   for (std::size_t s = 0; s < steps.size(); ++s) {
     const double t_end = steps[s].t_end_s, dt = steps[s].dt_s;
@@ -310,8 +313,12 @@ HistoryEpnl EpnlOfBandSteps(std::span<const BandStep> steps, Aircraft aircraft, 
       const std::size_t at = static_cast<std::size_t>(r - first);
       ordered = ordered && (pairs.empty() || at >= pairs.back().record);
       pairs.push_back({s, at, overlap / kEpnlRecordS});
-      if (bounds.size() <= at) bounds.resize(std::max(at + 1, 2 * bounds.size()), 0.0);
-      bounds[at] += steps[s].noy_bound;
+      if (sums.size() <= at) {
+        sums.resize(std::max(at + 1, 2 * sums.size()), 0.0);
+        largest.resize(sums.size(), 0.0);
+      }
+      largest[at] = std::max(largest[at], steps[s].noy_bound.largest);
+      sums[at] += steps[s].noy_bound.sum;
       n = std::max(n, at + 1);
     }
   }
@@ -330,6 +337,10 @@ HistoryEpnl EpnlOfBandSteps(std::span<const BandStep> steps, Aircraft aircraft, 
     for (const EpnlScratch::StepInRecord& p : pairs) sorted[next[p.record]++] = p;
     by_record = sorted.data();
   }
+  // Each record's bound of N = 0.85 n_max + 0.15 sum n (StepNoyBound).
+  std::vector<double>& bounds = scratch.bound;
+  bounds.resize(n);
+  for (std::size_t r = 0; r < n; ++r) bounds[r] = 0.85 * largest[r] + 0.15 * sums[r];
   constexpr std::size_t nb = kCertificationBands;
   return EpnlOfRecords(
       n, first,

@@ -155,14 +155,20 @@ void BandNoys(const double* ms, double* noy, double* spl_db) {
   fn(ms, noy, spl_db);
 }
 
-// N = n_max + 0.15 (sum n - n_max), the sum in band order.
-double TotalOfNoys(const double* noy) {
-  double sum = 0.0, n_max = 0.0;
+// The bands' largest noy and their sum, in band order.
+NoyParts PartsOfNoys(const double* noy) {
+  NoyParts parts;
   for (std::size_t i = 0; i < kCertificationBands; ++i) {
-    sum += noy[i];
-    n_max = std::max(n_max, noy[i]);
+    parts.sum += noy[i];
+    parts.largest = std::max(parts.largest, noy[i]);
   }
-  return n_max + 0.15 * (sum - n_max);
+  return parts;
+}
+
+// N = n_max + 0.15 (sum n - n_max) (Annex 16 App 2 §4.2.1, step 2).
+double TotalOfNoys(const double* noy) {
+  const NoyParts parts = PartsOfNoys(noy);
+  return parts.largest + 0.15 * (parts.sum - parts.largest);
 }
 
 }  // namespace
@@ -216,6 +222,12 @@ double TotalNoyOfMeanSquares(std::span<const double, kCertificationBands> ms) {
   std::array<double, kCertificationBands> noy;
   BandNoys<false>(ms.data(), noy.data(), nullptr);
   return TotalOfNoys(noy.data());
+}
+
+NoyParts NoyPartsOfMeanSquares(std::span<const double, kCertificationBands> ms) {
+  std::array<double, kCertificationBands> noy;
+  BandNoys<false>(ms.data(), noy.data(), nullptr);
+  return PartsOfNoys(noy.data());
 }
 
 double TotalNoyAndLevelsOfMeanSquares(std::span<const double, kCertificationBands> ms,

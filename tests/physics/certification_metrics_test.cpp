@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "heron/levels/epnl.hpp"
@@ -523,6 +524,58 @@ TEST(BandSteps, StepsOutOfTimeOrderGiveTheRecordsTheyAddUpTo) {
   EXPECT_EQ(fast.t_pnltm_s, full.t_pnltm_s);
   EXPECT_EQ(fast.max_record, full.max_record);
   EXPECT_FALSE(b.sorted.empty()) << "the records' steps were sorted";
+}
+
+TEST(BandSteps, ARecordsBoundHoldsItsNoyAndIsBelowItsStepsTotalsSummed) {
+  // Each record's bound (its steps' largest band noy and their sums of band
+  // noys) is at least the record's own N, wherever the history lies against
+  // the thresholds and however long its steps (stretched three times, most
+  // records lie within one step, where the bound is that step's N), and
+  // below the sum of its steps' N where two steps make it: N = 0.85 n_max +
+  // 0.15 sum n counts n_max once, not once a step.
+  for (auto [peak, stretch] : {std::pair{95.0, 1.0}, std::pair{60.0, 1.0}, std::pair{95.0, 3.0}}) {
+    std::vector<double> t_end, dt;
+    const std::vector<std::vector<float>> bands = HistorySteps(t_end, dt, peak);
+    for (std::size_t k = 0; k < t_end.size(); ++k) {
+      t_end[k] *= stretch;
+      dt[k] *= stretch;
+    }
+    BandRecords records;
+    std::vector<BandStep> steps;
+    std::vector<double> step_total;
+    for (std::size_t k = 0; k < bands.size(); ++k) {
+      AddStepToBandRecords(t_end[k], dt[k], bands[k], records);
+      const std::span<const float, kCertificationBands> b(bands[k].data(), kCertificationBands);
+      steps.push_back({t_end[k], dt[k], bands[k].data(), StepNoyBound(b)});
+      std::array<double, kCertificationBands> raised;
+      for (std::size_t i = 0; i < raised.size(); ++i) raised[i] = static_cast<double>(b[i]) * (1.0 + 1e-9);
+      step_total.push_back(TotalNoyOfMeanSquares(raised));
+    }
+    EpnlScratch scratch;
+    std::vector<double> at_pnltm(kCertificationBands);
+    EpnlOfBandSteps(steps, Aircraft::kHelicopter, scratch, at_pnltm);
+    ASSERT_EQ(scratch.bound.size(), records.size());
+    int shared = 0, tighter = 0;
+    for (std::size_t r = 0; r < records.size(); ++r) {
+      const double n = TotalNoyOfMeanSquares(std::span<const double, kCertificationBands>(
+          records.mean_square_pa2.data() + r * kCertificationBands, kCertificationBands));
+      EXPECT_GE(scratch.bound[r], n) << "record " << r << ", peak " << peak << ", stretch " << stretch;
+      // The steps with noisiness in record r, and their N summed (the plain bound).
+      const double lo = records.StartS(r), hi = lo + kEpnlRecordS;
+      double totals = 0.0;
+      int in = 0;
+      for (std::size_t k = 0; k < steps.size(); ++k)
+        if (t_end[k] > lo && t_end[k] - dt[k] < hi && step_total[k] > 0.0) {
+          totals += step_total[k];
+          ++in;
+        }
+      if (in < 2 || !(n > 0.0)) continue;
+      ++shared;
+      if (scratch.bound[r] < totals) ++tighter;
+    }
+    EXPECT_GT(shared, 100) << "peak " << peak << ", stretch " << stretch;
+    EXPECT_EQ(tighter, shared) << "peak " << peak << ", stretch " << stretch;
+  }
 }
 
 TEST(BandRecords, NoNoisinessAnywhereIsNoEpnl) {

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "heron/levels/noy.hpp"
 #include "heron/levels/tone_correction.hpp"
 
 namespace heron {
@@ -92,7 +93,7 @@ struct EpnlScratch {
     std::size_t step = 0, record = 0;
     double weight = 0.0;
   };
-  std::vector<double> noy, pnl, pnlt, c_max, dt, spl_db, mean_square_pa2, bound;
+  std::vector<double> noy, pnl, pnlt, c_max, dt, spl_db, mean_square_pa2, bound, bound_largest, bound_sum;
   std::vector<char> exact, summed;
   std::vector<std::size_t> start, next;
   std::vector<StepInRecord> pairs, sorted;
@@ -100,25 +101,28 @@ struct EpnlScratch {
 HistoryEpnl EpnlOfBandRecords(const BandRecords& records, Aircraft aircraft, EpnlScratch& scratch);
 
 // One step of a history for EpnlOfBandSteps: its certification bands' mean
-// squares (Pa^2) held over [t_end_s - dt_s, t_end_s), and an upper bound of
-// the total noy N of any record it is averaged into (StepNoyBound).
+// squares (Pa^2) held over [t_end_s - dt_s, t_end_s), and the parts of its
+// noys that bound the total noy N of any record it is averaged into
+// (StepNoyBound).
 struct BandStep {
   double t_end_s = 0.0;
   double dt_s = 0.0;
   const float* band_mean_square_pa2 = nullptr;  // kCertificationBands values
-  double noy_bound = 0.0;
+  NoyParts noy_bound;
 };
-// The total noy of a step's bands, each raised by 1e-9 (the rounding of a
-// record's weights): a record is a weighted mean of its steps (weights
-// summing to 1 at most), so each band's mean square is at most its steps'
-// largest, its noys (increasing) at most their largest, and its N = 0.85
-// n_max + 0.15 sum n at most the sum of its steps' N.
-double StepNoyBound(std::span<const float, kCertificationBands> band_mean_square_pa2);
+// The largest band noy and the sum of the band noys of a step's bands, each
+// band raised by 1e-9 (the rounding of a record's weights). A record is a
+// weighted mean of its steps (weights summing to 1 at most), so each band's
+// mean square is at most its steps' largest and its noy (increasing) at
+// most theirs: the record's largest band noy is at most its steps' largest,
+// its sum of noys at most the sum of its steps' sums, and its N = 0.85 n_max
+// + 0.15 sum n at most 0.85 times the one plus 0.15 times the other.
+NoyParts StepNoyBound(std::span<const float, kCertificationBands> band_mean_square_pa2);
 // EPNL of the 0.5 s records the steps make (in time order), as
 // AddStepToBandRecords over the steps and EpnlOfBandRecords give it, bit for
 // bit; `pnltm_band_spl_db` (kCertificationBands) receives PNLTM's record's
 // band levels (left as they are without EPNL). A record's bands are summed
-// and its PNL found only where its bound (the sum of its steps' noy_bound)
+// and its PNL found only where its bound (from its steps' noy_bound)
 // could reach within 10 + 20/3 dB of the largest PNL, or where the window,
 // its neighbours or band sharing read it: a record further down cannot be
 // PNLTM, lie in the window or be read (the tone correction adds at most

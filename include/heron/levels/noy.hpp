@@ -46,6 +46,13 @@ double PnlOfNoy(double total_noy);
 // to Noy of the level to rounding (about 1e-15 relative).
 double NoyOfMeanSquare(int i, double mean_square_pa2);
 double TotalNoyOfMeanSquares(std::span<const double, kCertificationBands> mean_square_pa2);
+// The bands' largest noy and their sum, the two parts of N = n_max + 0.15
+// (sum n - n_max), from the same noys as TotalNoyOfMeanSquares.
+struct NoyParts {
+  double largest = 0.0;
+  double sum = 0.0;
+};
+NoyParts NoyPartsOfMeanSquares(std::span<const double, kCertificationBands> mean_square_pa2);
 double PerceivedNoiseLevelOfMeanSquares(std::span<const double, kCertificationBands> mean_square_pa2);
 // N as TotalNoyOfMeanSquares, bit for bit, and the bands' levels 10 lg(ms /
 // p0^2) in `spl_db` from the same logarithms (-infinity for no energy;
