@@ -91,7 +91,9 @@ Epnl EffectivePerceivedNoiseLevel(std::span<const double> pnlt, std::span<const 
       last = k;
       break;
     }
-  e.clipped = first == 0 || last == n - 1;
+  e.clipped_at_first = first == 0;
+  e.clipped_at_last = last == n - 1;
+  e.clipped = e.clipped_at_first || e.clipped_at_last;
   const auto closer = [&](int outer, int inner) {
     return std::isfinite(pnlt[u(outer)]) && std::abs(pnlt[u(outer)] - down) < std::abs(pnlt[u(inner)] - down);
   };
@@ -196,9 +198,17 @@ HistoryEpnl EpnlOfRecords(std::size_t n, long first, Fill&& fill, Bound&& bound,
   correct(top);
   // The reach as a total noy: PNL = 40 + (10 / lg 2) lg N, N = 2^((PNL - 40) / 10).
   const double reach = std::isfinite(pnlt[top]) ? std::exp2((pnlt[top] - 10.0 - 20.0 / 3.0 - 2e-9 - 40.0) / 10.0) : 0.0;
+  // The records with any noy lie in [a, b]: every step below reads only
+  // those (the others have N = 0 and PNLT -infinity, which no step below
+  // selects), and those the window's ends and band sharing add.
   double noy_max = 0.0;
+  std::size_t a = n, b = 0;
   for (std::size_t r = 0; r < n; ++r) {
     if (bound(r) > 0.0 && bound(r) >= reach) sum(r);
+    if (noy[r] > 0.0) {
+      a = std::min(a, r);
+      b = r;
+    }
     noy_max = std::max(noy_max, noy[r]);
   }
   if (!(noy_max > 0.0)) return out;
@@ -215,13 +225,13 @@ HistoryEpnl EpnlOfRecords(std::size_t n, long first, Fill&& fill, Bound&& bound,
   // So every record left uncorrected is below PNLTM - 10 and outside the
   // records those steps read, whatever its exact PNLT.
   constexpr double kCMax = 20.0 / 3.0 + 1e-9;  // the largest tone correction, and rounding
-  std::size_t top_pnl = 0;
-  for (std::size_t r = 0; r < n; ++r)
+  std::size_t top_pnl = a;
+  for (std::size_t r = a; r <= b; ++r)
     if (noy[r] > noy[top_pnl]) top_pnl = r;
   correct(top_pnl);
   double pnlt_max = pnlt[top_pnl];
   double passes = noy_below(pnlt_max - kCMax);  // a record with less N cannot pass pnlt_max
-  for (std::size_t r = 0; r < n; ++r) {
+  for (std::size_t r = a; r <= b; ++r) {
     if (noy[r] < passes) continue;
     correct(r);
     if (pnlt[r] > pnlt_max) {
@@ -229,8 +239,8 @@ HistoryEpnl EpnlOfRecords(std::size_t n, long first, Fill&& fill, Bound&& bound,
       passes = noy_below(pnlt_max - kCMax);
     }
   }
-  std::size_t km = 0;
-  for (std::size_t r = 0; r < n; ++r)
+  std::size_t km = a;
+  for (std::size_t r = a; r <= b; ++r)
     if (pnlt[r] > pnlt[km]) km = r;
   const double down = pnlt_max - 10.0;
   const double may_reach = noy_below(down - kCMax);
@@ -241,26 +251,39 @@ HistoryEpnl EpnlOfRecords(std::size_t n, long first, Fill&& fill, Bound&& bound,
     return pnlt[k] >= down;
   };
   std::size_t first_k = km, last_k = km;
-  for (std::size_t k = 0; k < km; ++k)
+  for (std::size_t k = a; k < km; ++k)
     if (reaches(k)) {
       first_k = k;
       break;
     }
-  for (std::size_t k = n - 1; k > km; --k)
+  for (std::size_t k = b; k > km; --k)
     if (reaches(k)) {
       last_k = k;
       break;
     }
   const long lo = std::min(static_cast<long>(first_k) - 1, static_cast<long>(km) - 2);
   const long hi = std::max(static_cast<long>(last_k) + 1, static_cast<long>(km) + 2);
-  for (long r = std::max(lo, 0L); r <= std::min(hi, static_cast<long>(n) - 1); ++r) correct(static_cast<std::size_t>(r));
-  const Epnl e = EffectivePerceivedNoiseLevel(pnlt, scratch.dt, c_max);
+  const std::size_t from = static_cast<std::size_t>(std::max(lo, 0L));
+  const std::size_t to = static_cast<std::size_t>(std::min(hi, static_cast<long>(n) - 1));
+  for (std::size_t r = from; r <= to; ++r) correct(r);
+  // EffectivePerceivedNoiseLevel of the records that have a PNLT or that it
+  // reads beside them: every record outside lies below the window, the same
+  // result (the records' starts differ by whole records, exactly), with the
+  // window's ends and PNLTM's record counted from `a`, and clipped only at
+  // an end of the whole history.
+  a = std::min(a, from);
+  b = std::max(b, to);
+  const std::size_t m = b - a + 1;
+  const Epnl e = EffectivePerceivedNoiseLevel(std::span<const double>(pnlt).subspan(a, m),
+                                              std::span<const double>(scratch.dt).subspan(a, m),
+                                              std::span<const double>(c_max).subspan(a, m));
+  const long max_record = static_cast<long>(a) + e.max_record;
   out.epnl_db = e.epnl_db;
   out.pnltm_db = e.pnltm_db;
-  out.t_pnltm_s = kEpnlRecordS * static_cast<double>(first + e.max_record) + 0.5 * kEpnlRecordS;
-  out.clipped = e.clipped;
-  out.max_record = e.max_record;
-  const std::size_t at = static_cast<std::size_t>(e.max_record) * nb;
+  out.t_pnltm_s = kEpnlRecordS * static_cast<double>(first + max_record) + 0.5 * kEpnlRecordS;
+  out.clipped = (a == 0 && e.clipped_at_first) || (b == n - 1 && e.clipped_at_last);
+  out.max_record = max_record;
+  const std::size_t at = static_cast<std::size_t>(max_record) * nb;
   for (std::size_t i = 0; i < pnltm_band_spl_db.size() && i < nb; ++i)
     pnltm_band_spl_db[i] = LevelFromMeanSquare(ms[at + i]);
   return out;

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -524,6 +525,78 @@ TEST(BandSteps, StepsOutOfTimeOrderGiveTheRecordsTheyAddUpTo) {
   EXPECT_EQ(fast.t_pnltm_s, full.t_pnltm_s);
   EXPECT_EQ(fast.max_record, full.max_record);
   EXPECT_FALSE(b.sorted.empty()) << "the records' steps were sorted";
+}
+
+TEST(BandSteps, HistoriesCutNearTheWindowGiveEveryRecordSummedsClippingAndEpnl) {
+  // Records of one step each (0.5 s, aligned), 1.5 dB apart about a peak,
+  // the history cut a few records into either side of the 10 dB-down
+  // window, its end record moved by up to 1.5 dB: so the window reaches the
+  // history's end record, or stops one short of it and either stays there
+  // or takes it as the closer to PNLTM - 10 (not clipped: Annex 16 App 2
+  // §4.5.1 judges the window before that). EpnlOfBandSteps and
+  // EpnlOfBandRecords must give the EPNL, PNLTM's record and clipping of
+  // every record's PNLT through EffectivePerceivedNoiseLevel.
+  const auto spectrum = [](double level) {
+    std::vector<float> step(kCertificationBands);
+    for (int i = 0; i < kCertificationBands; ++i)
+      step[static_cast<std::size_t>(i)] = static_cast<float>(4e-10 * std::pow(10.0, (level - 1.1 * i) / 10.0));
+    return step;
+  };
+  int moved_onto_end = 0, clipped = 0, cases = 0;
+  for (int side = 0; side < 2; ++side)
+    for (int keep = 4; keep <= 10; ++keep)
+      for (int tenth = 0; tenth <= 15; ++tenth) {
+        // Records -keep..keep about the peak on the kept side, 40 on the other.
+        std::vector<std::vector<float>> bands;
+        const int from = side == 0 ? -keep : -40, to = side == 0 ? 40 : keep;
+        for (int k = from; k <= to; ++k) {
+          const bool end = k == (side == 0 ? from : to);
+          bands.push_back(spectrum(95.0 - 1.5 * std::abs(k) - (end ? 0.1 * tenth : 0.0)));
+        }
+        BandRecords records;
+        std::vector<BandStep> steps;
+        for (std::size_t k = 0; k < bands.size(); ++k) {
+          const double t = 10.0 + 0.5 * static_cast<double>(k + 1);
+          AddStepToBandRecords(t, 0.5, bands[k], records);
+          steps.push_back({t, 0.5, bands[k].data(),
+                           StepNoyBound(std::span<const float, kCertificationBands>(bands[k].data(), kCertificationBands))});
+        }
+        EpnlScratch a, b;
+        const HistoryEpnl full = EpnlOfBandRecords(records, Aircraft::kHelicopter, a);
+        std::vector<double> at_pnltm(kCertificationBands);
+        const HistoryEpnl fast = EpnlOfBandSteps(steps, Aircraft::kHelicopter, b, at_pnltm);
+        const std::string at = "side " + std::to_string(side) + ", keep " + std::to_string(keep) + ", tenth " +
+                               std::to_string(tenth);
+        ASSERT_TRUE(std::isfinite(full.epnl_db)) << at;
+        EXPECT_EQ(fast.epnl_db, full.epnl_db) << at;
+        EXPECT_EQ(fast.pnltm_db, full.pnltm_db) << at;
+        EXPECT_EQ(fast.max_record, full.max_record) << at;
+        EXPECT_EQ(fast.clipped, full.clipped) << at;
+        // Every record's PNLT through the window, as the standard reads it
+        // (the check independent of the records' bounds and ranges), which
+        // also counts the cases covered.
+        const std::size_t n = records.size();
+        std::vector<double> pnlt(n), dt(n, kEpnlRecordS), c(n);
+        for (std::size_t r = 0; r < n; ++r) {
+          std::array<double, kCertificationBands> spl;
+          for (std::size_t i = 0; i < kCertificationBands; ++i)
+            spl[i] = LevelFromMeanSquare(records.mean_square_pa2[r * kCertificationBands + i]);
+          const PnltRecord p = PnltOfSpectrum(spl, Aircraft::kHelicopter);
+          pnlt[r] = p.pnlt_db;
+          c[r] = p.tone_correction_db;
+        }
+        const Epnl e = EffectivePerceivedNoiseLevel(pnlt, dt, c);
+        EXPECT_EQ(fast.clipped, e.clipped) << at;
+        EXPECT_EQ(fast.max_record, e.max_record) << at;
+        EXPECT_NEAR(fast.epnl_db, e.epnl_db, 1e-9) << at;  // the levels from the noys' logarithms: to rounding
+        const bool onto_end = side == 0 ? e.first_record == 0 : e.last_record == static_cast<int>(n) - 1;
+        moved_onto_end += onto_end && !e.clipped ? 1 : 0;
+        clipped += e.clipped ? 1 : 0;
+        ++cases;
+      }
+  EXPECT_GT(moved_onto_end, 2) << "of " << cases << ": the closer end record taken, not clipped";
+  EXPECT_GT(clipped, 2) << "of " << cases;
+  EXPECT_LT(clipped + moved_onto_end, cases - 2) << "and windows inside the history";
 }
 
 TEST(BandSteps, ARecordsBoundHoldsItsNoyAndIsBelowItsStepsTotalsSummed) {

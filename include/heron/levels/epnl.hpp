@@ -39,6 +39,7 @@ struct Epnl {
   // The window reaches the first or the last record: the history may not
   // hold the whole 10 dB-down window, and EPNL may be low.
   bool clipped = false;
+  bool clipped_at_first = false, clipped_at_last = false;  // which end (both: the whole history)
 };
 
 // EPNL of records with tone-corrected levels `pnlt_db` (TPNdB) and durations
