@@ -442,7 +442,7 @@ void FlyoverHdf5Sink::CreateMetrics(State& s) {
   } else {
     s.Ok(H5DSattach_scale(s.band_at_pnltm, s.observer_scale, 1), std::string("dimension scale of ") + name);
   }
-  WriteDataCoordinates(s.check, s.band_at_pnltm, s.shape.grid, s.grid.map_axes, geo, "x y z");
+  WriteDataCoordinates(s.check, s.band_at_pnltm, s.shape.grid, s.grid.map_axes, geo, "x y z", true);
 }
 
 bool FlyoverHdf5Sink::Close(const ConvergenceSummary& convergence) {

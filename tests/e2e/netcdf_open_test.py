@@ -35,6 +35,19 @@ expect(ds.spl_rotor1.dims == ("harmonic", "northing", "easting"), f"spl dims {ds
 expect(ds.band_spl.dims == ("band", "northing", "easting") and ds.band_spl.attrs.get("units") == "dB",
        f"band_spl dims {ds.band_spl.dims}")
 expect(ds.band_hz.dims == ("band",) and float(ds.band_hz[7]) == 50.0, "band_hz: the bands' nominal centres")
+# band_hz is an auxiliary coordinate of every variable on the bands, so a
+# spectrum can be read by its nominal centre (and plotted against it).
+for name in ("band_spl", "band_spl_rotor1"):
+    expect("band_hz" in ds[name].coords, f"band_hz: a coordinate of {name} ({sorted(ds[name].coords)})")
+expect("band_hz" not in ds.oaspl.coords, "oaspl is not on the bands")
+spectrum = ds.band_spl.isel(northing=2, easting=3).swap_dims(band="band_hz")
+loudest = int(spectrum.argmax())  # a band with energy (the others may hold the fill)
+hz = float(ds.band_hz[loudest])
+expect(float(spectrum.sel(band_hz=hz)) == float(ds.band_spl.values[loudest, 2, 3]) > 0.0,
+       f"sel of a band by its centre ({hz} Hz)")
+points = xr.open_dataset(out, group="points")
+expect("band_hz" in points.band_spl.coords and "x" in points.band_spl.coords,
+       f"a list's band_spl: x, y, z and band_hz ({sorted(points.band_spl.coords)})")
 expect(ds.oaspl.dims == ("northing", "easting") and ds.oaspl.attrs.get("units") == "dB",
        "oaspl (northing, easting) in dB")
 expect("x" in ds.oaspl.coords and "y" in ds.oaspl.coords, "x, y: auxiliary coordinates of oaspl")
@@ -45,6 +58,14 @@ expect(ds.easting.dims == ("easting",), "easting: the dimension coordinate")
 expect(float(ds.easting[0]) == 448000.0 - 300.0, f"easting {float(ds.easting[0])}")
 local = ds.swap_dims(easting="x", northing="y")  # back to the fixed axes, for sel(x=...)
 expect(float(local.oaspl.sel(x=0.0, y=0.0)) == float(ds.oaspl.values[2, 3]), "sel on the fixed axes")
+# A flyover's band spectrum at PNLTM (the certification example's three
+# microphones) carries the same coordinate.
+cert = work / "cert.h5"
+subprocess.run([heron, "run", str(source / "configs" / "h34-certification.toml"), "-o", str(cert), "-q"], check=True)
+mics = xr.open_dataset(cert, group="certification")
+expect("band_hz" in mics.band_spl_at_pnltm.coords, f"band_spl_at_pnltm coords {sorted(mics.band_spl_at_pnltm.coords)}")
+expect(float(mics.band_spl_at_pnltm.isel(observer=0).swap_dims(band="band_hz").sel(band_hz=500.0)) > 0.0,
+       "the centre microphone's 500 Hz band at PNLTM")
 root = xr.open_dataset(out)
 expect(root.attrs.get("Conventions") == "CF-1.8", "Conventions")
 points = xr.open_dataset(out, group="points")

@@ -264,9 +264,9 @@ struct Hdf5Sink::State {
   }
 
   // CF coordinates and grid mapping of a data variable (hdf5_variables.hpp).
-  void DataAttributes(hid_t set) const {
+  void DataAttributes(hid_t set, bool on_bands = false) const {
     WriteDataCoordinates(checker, set, shape.grid, map_axes, rotor_case->georeference.has_value(),
-                         source_sphere ? "x y z theta phi" : "x y z");
+                         source_sphere ? "x y z theta phi" : "x y z", on_bands);
   }
 
   void CreateVariables(const Footprint& block) {
@@ -319,7 +319,7 @@ struct Hdf5Sink::State {
                             "one-third-octave band level re 20 uPa: the harmonics in the band of their received "
                             "frequency, " + who, true);
       AttachSpatial(src.band_spl, band_scale, t);
-      DataAttributes(src.band_spl);
+      DataAttributes(src.band_spl, true);
       src.outside_bands = Create(group, "outside_bands_spl_" + t, Spatial(false), "dB",
                                  "level of the harmonics outside the bands' edges (8.9 Hz .. 22.4 kHz) re 20 uPa, " + who,
                                  true);
@@ -365,7 +365,7 @@ struct Hdf5Sink::State {
     total_band_spl = Create(group, "band_spl", Spatial(kNumBands), "dB",
                             "one-third-octave band level of all rotors re 20 uPa (independent sources by energy)", true);
     AttachSpatial(total_band_spl, band_scale, "total");
-    DataAttributes(total_band_spl);
+    DataAttributes(total_band_spl, true);
     total_outside_bands = Create(group, "outside_bands_spl", Spatial(false), "dB",
                                  "level of all rotors' harmonics outside the bands' edges re 20 uPa", true);
     AttachSpatial(total_outside_bands, false, "total");
@@ -382,7 +382,7 @@ struct Hdf5Sink::State {
                                     "one-third-octave band level re 20 uPa of the blade rotors' broadband self-noise, "
                                     "mechanism " + name + " (NASA RP-1218)", true);
         AttachSpatial(total_broadband[m], band_scale, "total");
-        DataAttributes(total_broadband[m]);
+        DataAttributes(total_broadband[m], true);
       }
     }
     created = true;

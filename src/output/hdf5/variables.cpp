@@ -242,22 +242,29 @@ void WriteMapCoordinates(CoordinateWriter& w, hid_t group, const ObserverSet& se
 }
 
 void WriteDataCoordinates(const Hdf5Checker& c, hid_t set, bool grid, bool map_axes, bool georeferenced,
-                          const char* list_coordinates) {
+                          const char* list_coordinates, bool on_bands) {
+  const auto coordinates = [&](std::string names) {
+    if (on_bands) names += names.empty() ? "band_hz" : " band_hz";
+    if (!names.empty()) c.WriteStringAttribute(set, "coordinates", names.c_str());
+  };
   if (!grid) {
-    c.WriteStringAttribute(set, "coordinates", list_coordinates);
+    coordinates(list_coordinates);
     return;
   }
-  if (!georeferenced) return;
+  if (!georeferenced) {
+    coordinates("");
+    return;
+  }
   if (map_axes) {
     c.WriteStringAttribute(set, "grid_mapping", "crs");
-    c.WriteStringAttribute(set, "coordinates", "x y");
+    coordinates("x y");
     return;
   }
   // A rotated grid: its dimensions are the fixed axes, not map axes, so the
   // mapping applies to the 2-D easting and northing only (CF-1.8 5.6's
   // extended form); GDAL then offers lon, lat as geolocation arrays.
   c.WriteStringAttribute(set, "grid_mapping", "crs: easting northing");
-  c.WriteStringAttribute(set, "coordinates", "easting northing lon lat");
+  coordinates("easting northing lon lat");
 }
 
 Hdf5Handle DirectCoordinateWriter::Create(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims,

@@ -112,7 +112,10 @@ void WriteMapCoordinates(CoordinateWriter& writer, hid_t group, const ObserverSe
 // The CF attributes of a data variable on the set's dimensions: a list's
 // `list_coordinates`; a georeferenced grid's grid_mapping and coordinates.
 // Only a grid claims the grid mapping: a list's x, y, z are fixed-axes metres.
+// A variable on the `band` dimension (`on_bands`) also names `band_hz`
+// among its coordinates (CF auxiliary coordinate: the bands' nominal
+// centres beside their numbers, which xarray then shows as a coordinate).
 void WriteDataCoordinates(const Hdf5Checker& check, hid_t dataset, bool grid, bool map_axes, bool georeferenced,
-                          const char* list_coordinates);
+                          const char* list_coordinates, bool on_bands = false);
 
 }  // namespace heron
