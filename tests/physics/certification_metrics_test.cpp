@@ -527,7 +527,7 @@ TEST(BandSteps, StepsOutOfTimeOrderGiveTheRecordsTheyAddUpTo) {
   EXPECT_FALSE(b.sorted.empty()) << "the records' steps were sorted";
 }
 
-TEST(BandSteps, HistoriesCutNearTheWindowGiveEveryRecordSummedsClippingAndEpnl) {
+TEST(BandSteps, HistoriesCutNearTheWindowGiveTheStandardsWindowAndEpnl) {
   // Records of one step each (0.5 s, aligned), 1.5 dB apart about a peak,
   // the history cut a few records into either side of the 10 dB-down
   // window, its end record moved by up to 1.5 dB: so the window reaches the
