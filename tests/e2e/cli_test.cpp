@@ -770,6 +770,17 @@ TEST_F(Cli, MetricsEpnlOfTimedPnltRecordsUsesTheirDurations) {
   EXPECT_EQ(Lines(r.out)[1], "100.000,93.424,-6.576,2,4,,,0");
 }
 
+TEST_F(Cli, MetricsEpnlOfTheEtmIntegratedExamplePrintsItsEpnlAndWindow) {
+  // ETM Vol I Table 4-4 (tests/data/etm/README.md): EPNL 92.619 EPNdB over
+  // records 4 to 28, PNLTM 97.40; no tone corrections in the input.
+  using namespace metrics;
+  const Result r = Heron("metrics epnl " + Quote(kSource / "tests" / "data" / "etm" / "table-4-4.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> lines = Lines(r.out);
+  ASSERT_EQ(lines.size(), 2u) << r.out;
+  EXPECT_EQ(lines[1], "97.400,92.619,-4.781,4,28,,,0");
+}
+
 TEST_F(Cli, MetricsRejectsBadFilesNamingTheLine) {
   using namespace metrics;
   struct Bad {

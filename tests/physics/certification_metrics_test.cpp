@@ -13,16 +13,21 @@
 // numbers are transcribed from the table as published by the ETM (also
 // transcribed in the validation data of the open SQAT toolbox).
 //
-// The ETM's integrated-method example (Vol I Table 4-4: 31 records with
-// durations, EPNL 92.619 EPNdB over records 4 to 28) was not available to
-// transcribe; EPNL is checked on hand cases whose sums are written out here
-// (tolerance 1e-9: the same sums in closed form).
+// ISO 3891:1978 Annex C prints the same spectrum's background and excess in
+// thirds of a decibel: checked exactly (to rounding).
+//
+// EPNL: the ETM's integrated-method example (Vol I Table 4-4: 31 records
+// with durations, EPNL 92.619 EPNdB over records 4 to 28; tests/data/etm/,
+// whose README gives the transcription), within the table's rounding, and
+// hand cases whose sums are written out here (tolerance 1e-9: the same sums
+// in closed form).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <utility>
@@ -230,6 +235,33 @@ TEST(ToneCorrection, ReproducesEveryStepOfEtmTable37) {
   EXPECT_EQ(CertificationBandHz(t.c_max_band), 2500.0);
 }
 
+// ISO 3891:1978 Annex C, columns 7 (SPL'') and 8 (F, every positive excess)
+// from 80 Hz, in thirds of a decibel as printed (tests/data/etm/README.md).
+const int kIso3891BackgroundThirds[] = {210, 203, 213, 233, 241, 237, 233, 234, 237, 237, 237,
+                                        236, 234, 233, 234, 237, 236, 228, 209, 185, 159, 135};
+const int kIso3891ExcessThirds[] = {0, 0, 0, 7, 5, 12, 0, 6, 3, 0, 0, 4, 0, 0, 3, 18, 1, 6, 4, 0, 3, 0};
+
+TEST(ToneCorrection, ReproducesTheBackgroundAndExcessOfIso3891AnnexC) {
+  Spectrum spl;
+  for (int i = 0; i < kCertificationBands; ++i) spl[static_cast<std::size_t>(i)] = kTable37[i].spl;
+  const ToneCorrectionSteps t = ToneCorrection(spl, Aircraft::kAeroplane);
+  const int start = ToneSearchStartBand(Aircraft::kAeroplane);
+  ASSERT_EQ(CertificationBandHz(start), 80.0);
+  int tones = 0;
+  for (int i = start; i < kCertificationBands; ++i) {
+    const std::size_t u = static_cast<std::size_t>(i);
+    const int k = i - start;
+    EXPECT_NEAR(3.0 * t.spl_bg[u], kIso3891BackgroundThirds[k], 1e-9) << CertificationBandHz(i) << " Hz";
+    const double excess = spl[u] - t.spl_bg[u];
+    EXPECT_NEAR(3.0 * std::max(excess, 0.0), kIso3891ExcessThirds[k], 1e-9) << CertificationBandHz(i) << " Hz";
+    // Step 8 keeps F from 1.5 dB (Table A2-2 gives no correction below).
+    EXPECT_EQ(t.f[u], excess >= 1.5 ? excess : 0.0) << CertificationBandHz(i) << " Hz";
+    tones += t.f[u] > 0.0;
+  }
+  EXPECT_EQ(tones, 6);  // 160, 200, 250, 400, 2500 and 4000 Hz
+  EXPECT_NEAR(t.c_max_db, 2.0, 1e-12);
+}
+
 TEST(ToneCorrection, SixtyThreeHertzToneIsCorrectedOnlyFromTheHelicopterStartBand) {
   Spectrum s = Flat(60.0);
   s[static_cast<std::size_t>(Band(63))] = 70.0;
@@ -366,6 +398,32 @@ TEST(Epnl, IntegratedMethodWeighsRecordsByTheirDurations) {
   EXPECT_NEAR(e.epnl_db, 10.0 * std::log10((1e9 + 2e10 + 1e9) / 10.0), 1e-9);
   EXPECT_NEAR(e.epnl_db, 93.424, 5e-4);
   EXPECT_NEAR(e.pnltm_db, 100.0, 1e-12);
+}
+
+// ETM Vol I Table 4-4 (tests/data/etm/table-4-4.csv): PNLTR to 0.01 TPNdB
+// and durations to 0.0001 s; the table prints EPNL 92.619 and PNLTM 97.40,
+// so the tolerances are half their last digits.
+TEST(Epnl, EtmIntegratedExampleIsItsEpnlOverRecordsFourToTwentyEight) {
+  std::ifstream in(std::string(HERON_SOURCE_DIR) + "/tests/data/etm/table-4-4.csv");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  std::getline(in, line);
+  ASSERT_EQ(line, "pnlt_db,dt_s");
+  std::vector<double> pnlt, dt;
+  while (std::getline(in, line)) {
+    const std::size_t comma = line.find(',');
+    pnlt.push_back(std::stod(line.substr(0, comma)));
+    dt.push_back(std::stod(line.substr(comma + 1)));
+  }
+  ASSERT_EQ(pnlt.size(), 31u);
+  const Epnl e = EffectivePerceivedNoiseLevel(pnlt, dt, {});
+  EXPECT_NEAR(e.pnltm_db, 97.40, 5e-3);
+  EXPECT_EQ(e.first_record, 3);  // records 4 to 28, counted from 1
+  EXPECT_EQ(e.last_record, 27);
+  EXPECT_NEAR(e.epnl_db, 92.619, 5e-4);
+  EXPECT_FALSE(e.clipped);
+  EXPECT_EQ(e.band_sharing_db, 0.0);  // no tone corrections given
+  EXPECT_NEAR(e.duration_correction_db, e.epnl_db - e.pnltm_db, 1e-12);
 }
 
 TEST(Epnl, PnltIsPnlPlusTheLargestToneCorrection) {
