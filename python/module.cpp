@@ -252,6 +252,8 @@ Request ReadOptions(const py::dict& options) {
       (name == "threads" ? r.options.threads : r.options.samples) = static_cast<int>(n);
     } else if (name == "free_field") {
       r.options.free_field = Flag(value, "--free-field");
+    } else if (name == "aeroplane") {
+      r.options.aircraft = Flag(value, "--aeroplane") ? Aircraft::kAeroplane : Aircraft::kHelicopter;
     } else if (name == "terms") {
       const std::string terms = Text(value, "--terms");
       if (!FromString(terms, r.options.terms, r.options.broadband)) throw InputError("--terms: " + TermsExpected(terms));
@@ -354,6 +356,7 @@ struct RunFiles {
 RunResult RunOperationsToFile(const CaseInput& input, const RunFiles& files, const Request& request,
                               const RunControl& control, const std::string& history, int compression) {
   CheckOperationsOutputs(input.name, false, request.history);
+  CheckAircraftOption(request.options, input.name, nullptr);
   const OperationsStudy study = input.is_dict ? ParseOperations(input.text, input.name) : ReadOperations(input.name);
   RunResult result;
   result.kind = "operations";
@@ -422,6 +425,7 @@ RunResult RunToFiles(const py::object& case_obj, const std::string& directory, c
     if (request.per_operation) ThrowPerOperationOfACase(input.name);
     const Case rotor_case = LoadCaseInput(input);
     const std::vector<std::size_t> observers = CheckHistoryOutputs(input.name, rotor_case, request.history);
+    CheckAircraftOption(request.options, input.name, &rotor_case);
     if (rotor_case.flight) {
       result = RunFlyoverToFile(rotor_case, files, request, control, history, compression, observers);
     } else {

@@ -59,8 +59,8 @@ def _table(path):
 
 
 def run(case, *, mode="exact", as_printed=False, harmonics=None, threads=0, samples=0, free_field=False,
-        terms="default", per_operation=False, observers=None, history=False, band_history=False, root=False,
-        progress=None):
+        terms="default", aeroplane=False, per_operation=False, observers=None, history=False, band_history=False,
+        root=False, progress=None):
     """Runs a case or an operations file; returns {name: xarray.Dataset}.
 
     case: a case file (*.toml or a HERON 1 card deck: str or os.PathLike), an
@@ -79,6 +79,8 @@ def run(case, *, mode="exact", as_printed=False, harmonics=None, threads=0, samp
         free_field  ignore the case's air and ground (--free-field)
         terms       "default", "loading", "thickness" or "loading,thickness", each optionally
                     with ",broadband" (--terms)
+        aeroplane   flyovers: EPNL's tone correction from 80 Hz (aeroplanes), not 50 Hz
+                    (helicopters) (--aeroplane)
         per_operation  operations files: each operation's SEL_A and LASmax too
                     (sel_a_NAME_db, lasmax_NAME_db; --per-operation)
         observers   flyovers: the observers of history and band_history, a
@@ -117,7 +119,8 @@ def run(case, *, mode="exact", as_printed=False, harmonics=None, threads=0, samp
     import xarray
 
     options = {"mode": mode, "as_printed": as_printed, "harmonics": harmonics, "threads": threads,
-               "samples": samples, "free_field": free_field, "terms": terms, "per_operation": per_operation,
+               "samples": samples, "free_field": free_field, "terms": terms, "aeroplane": aeroplane,
+               "per_operation": per_operation,
                "observers": observers, "history": history, "band_history": band_history}
     given = {k: v for k, v in options.items()
              if k in ("mode", "harmonics") or v not in (False, 0, "default", None)}

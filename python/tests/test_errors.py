@@ -46,6 +46,7 @@ OPTION_CASES = [
     ({"samples": 12}, ["--samples", "12"]),
     ({"as_printed": True}, ["--as-printed"]),
     ({"terms": "monopole"}, ["--terms", "monopole"]),
+    ({"aeroplane": True}, ["--aeroplane"]),  # a snapshot case: no EPNL
 ]
 
 

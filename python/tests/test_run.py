@@ -32,6 +32,8 @@ CASES = [
     ("tests/data/flyover/h34-flyover-small.toml", {"harmonics": 10}, ["--harmonics", "10"]),
     ("tests/data/flyover/h34-flyover-small.toml", {}, []),
     ("tests/data/flyover/h34-legs-small.toml", {"harmonics": 6}, ["--harmonics", "6"]),
+    ("tests/data/flyover/h34-flyover-small.toml", {"harmonics": 10, "aeroplane": True},
+     ["--harmonics", "10", "--aeroplane"]),
 ]
 
 

@@ -7,6 +7,7 @@
 
 #include "cli/output_checks.hpp"
 #include "heron/base/error.hpp"
+#include "heron/flyover/flyover.hpp"
 #include "heron/operations/operations.hpp"
 
 namespace heron::cli {
@@ -26,6 +27,7 @@ std::vector<NamedPath> OperationsInputs(const std::string& path) { return StudyI
 int RunOperationsCommand(RunArguments& args, const std::string& history, bool default_output,
                          std::chrono::steady_clock::time_point start) {
   CheckOperationsOutputs(args.case_path, args.report, args.HistoryOutputsAsked());
+  CheckAircraftOption(args.options, args.case_path, nullptr);
   const OperationsStudy study = ReadOperations(args.case_path);
   for (const std::string& w : study.warnings) std::cerr << "heron: warning: " << w << "\n";
   CheckOutputPaths(StudyInputs(args.case_path, study), RunOutputs(args, default_output));

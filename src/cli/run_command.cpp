@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +20,7 @@
 #include "heron/loads/case_loads.hpp"
 #include "heron/input/config_reader.hpp"
 #include "heron/base/error.hpp"
+#include "heron/flyover/flyover.hpp"
 #include "heron/run/run.hpp"
 
 #ifdef HERON_WITH_MPI
@@ -117,6 +119,9 @@ void AddEvaluationOptions(CLI::App& command, std::string& mode, RunOptions& opti
   command.add_option("--samples", options.samples,
                      "exact mode: source samples per revolution, 0 = automatic (default)")
       ->type_name("N");
+  command.add_flag_function(
+      "--aeroplane", [&options](std::int64_t) { options.aircraft = Aircraft::kAeroplane; },
+      "flyover: start EPNL's tone correction at 80 Hz (aeroplanes) instead of 50 Hz (helicopters)");
   command.add_flag("--free-field", options.free_field,
                    "ignore the case's [atmosphere] temperature and humidity and its [ground]: no absorption, "
                    "no ground reflection");
@@ -272,9 +277,11 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
     const Failure refused = CaptureFailure([&] {
       std::vector<NamedPath> inputs;
       if (IsOperationsFile(args.case_path)) {
+        CheckAircraftOption(args.options, args.case_path, nullptr);
         inputs = OperationsInputs(args.case_path);
       } else {
         const Case rotor_case = ReadCase(args.case_path);
+        CheckAircraftOption(args.options, args.case_path, &rotor_case);
         inputs = RunInputs(args.case_path, &rotor_case);
       }
       CheckOutputPaths(inputs, RunOutputs(args, default_output));
@@ -319,6 +326,7 @@ int RunRunCommand(RunArguments& args, const std::string& history) {
   }
   if (rotor_case.flight) return RunFlyoverCommand(args, rotor_case, history, default_output, start);
   CheckHistoryOutputs(args.case_path, rotor_case, args.HistoryOutputsAsked());  // none: not a flyover
+  CheckAircraftOption(args.options, args.case_path, &rotor_case);
   CheckOutputsWritable(RunOutputs(args, default_output));
   std::vector<std::unique_ptr<Sink>> owned;
   if (!args.hdf5_path.empty()) {

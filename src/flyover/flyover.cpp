@@ -611,8 +611,8 @@ void EvaluatePlan(const Case& rc, const RunOptions& options, const RunControl& c
 // sources (the breakdown) each source's exposure from the same steps
 // (observer-major, S per observer), `band_at_pnltm` the band levels of its
 // PNLTM record (ExposureBlock::band_spl_at_pnltm_db).
-std::vector<Exposure> ChunkExposures(const Case& rc, const ObserverSet& set, bool plain, std::size_t first,
-                                     const std::vector<LegPlan>& plans, const std::vector<double>& thresholds_ms,
+std::vector<Exposure> ChunkExposures(const Case& rc, const ObserverSet& set, bool plain, Aircraft aircraft,
+                                     std::size_t first, const std::vector<LegPlan>& plans, const std::vector<double>& thresholds_ms,
                                      std::vector<double>& time_above, std::size_t S,
                                      std::vector<SourceExposure>& by_source, std::vector<double>& band_at_pnltm,
                                      FlyoverSummary& fs) {
@@ -658,10 +658,11 @@ std::vector<Exposure> ChunkExposures(const Case& rc, const ObserverSet& set, boo
         exposures[j].sel_a_tonal_db = LevelFromMeanSquare(energy);
       }
       for (std::size_t t = 0; t < T; ++t) time_above[j * T + t] = TimeAbove(history, scratch, thresholds_ms[t]);
-      // EPNL from the same steps' bands in 0.5 s records (a helicopter's
-      // tone correction, from 50 Hz), and the spectrum at PNLTM: its
-      // record's levels, as the band history writes them.
-      const HistoryEpnl epnl = EpnlOfBandSteps(band_steps, Aircraft::kHelicopter, epnl_scratch,
+      // EPNL from the same steps' bands in 0.5 s records (the tone
+      // correction from 50 Hz for a helicopter, 80 Hz for an aeroplane),
+      // and the spectrum at PNLTM: its record's levels, as the band history
+      // writes them.
+      const HistoryEpnl epnl = EpnlOfBandSteps(band_steps, aircraft, epnl_scratch,
                                                std::span<double>(band_at_pnltm.data() + j * nb, nb));
       exposures[j].epnl_db = epnl.epnl_db;
       exposures[j].pnltm_db = epnl.pnltm_db;
@@ -871,8 +872,8 @@ void RunFlyoverEvaluation(const Case& rc, const RunOptions& options, std::span<E
       }
       previous.clear();
       const std::vector<Exposure> exposures =
-          ChunkExposures(rc, set, plain, first, plans, thresholds_ms, time_above, sources.size(), source_exposures,
-                         band_at_pnltm, fs);
+          ChunkExposures(rc, set, plain, options.aircraft, first, plans, thresholds_ms, time_above, sources.size(),
+                         source_exposures, band_at_pnltm, fs);
       if (check != nullptr) {
         // SEL_A of the first K / 2 harmonics: the same steps and overlaps.
         for (std::size_t j = 0; j < chunk; ++j) {

@@ -157,6 +157,14 @@ void CheckFlyoverOutputs(const Case& rc, bool report) {
   }
 }
 
+void CheckAircraftOption(const RunOptions& options, const std::string& source, const Case* rotor_case) {
+  if (options.aircraft != Aircraft::kAeroplane || (rotor_case != nullptr && rotor_case->flight)) return;
+  throw InputError(source + ": --aeroplane: expected a flyover case (with [flight]: EPNL, whose tone correction it "
+                   "starts at 80 Hz), found " +
+                   (rotor_case == nullptr ? "an operations file (its day-night metrics have no EPNL)"
+                                          : "a case without [flight]"));
+}
+
 struct FlyoverCsvSink::State {
   std::vector<std::string> sources;  // the breakdown's columns (none: one rotor)
   CsvFile csv;
@@ -268,6 +276,11 @@ FlyoverHdf5Sink::FlyoverHdf5Sink(const std::string& path, const Case& rc, const 
                                             "A-weighted at its centre"
                                           : "") +
                              "; emission only while on the path; exponential time weighting sampled exactly");
+  // EPNL's tone correction (Annex 16 Vol I App 2 §4.3.1, step 1).
+  c.WriteStringAttribute(s.file, "tone_correction",
+                         options.aircraft == Aircraft::kAeroplane
+                             ? "aeroplane: from the 80 Hz band (ICAO Annex 16 Vol I Appendix 2 4.3.1; --aeroplane)"
+                             : "helicopter: from the 50 Hz band (ICAO Annex 16 Vol I Appendix 2 4.3.1)");
   if (const std::string propagation = DescribePropagation(rc, options.free_field); !propagation.empty())
     c.WriteStringAttribute(s.file, "propagation", propagation);
   c.WriteDoubleAttribute(s.file, "flight_speed_m_s", {rc.flight->speed});
@@ -393,6 +406,9 @@ void FlyoverHdf5Sink::CreateMetrics(State& s) {
   for (std::size_t d : s.shape.Dimensions()) dims.push_back(d);
   std::vector<Metric> all(std::begin(kMetrics), std::end(kMetrics));
   all.insert(all.end(), std::begin(kCertificationMetrics), std::end(kCertificationMetrics));
+  if (s.options.aircraft == Aircraft::kAeroplane)
+    all[std::size(kMetrics)].long_name =
+        "effective perceived noise level EPNL of the 0.5 s band records (aeroplane tone correction, from 80 Hz)";
   all.push_back({"epnl_clipped", "1",
                  "1 when EPNL's 10 dB-down window reaches the history's first or last 0.5 s record (EPNL may be "
                  "low), else 0",

@@ -300,6 +300,7 @@ int RunSweep(const SweepRequest& request) {
         read[i] = LoadCase(cases[i].path);
         ResolveTerms(read[i], args.options);
         if (args.options.mode == Mode::kHeron1) ValidateForHeron1(read[i]);
+        CheckAircraftOption(args.options, cases[i].path, &read[i]);
         if (read[i].flight) {
           CheckFlyoverOutputs(read[i], false);
           // A leg's own case file is an input of the sweep too.

@@ -594,6 +594,46 @@ TEST_F(FlyoverCli, BandHistoryReproducesTheFlyoversEpnlThroughHeronMetrics) {
   EXPECT_NEAR(std::fmod(t, 0.5), 0.25, 1e-9) << "PNLTM's record centre";
 }
 
+// --aeroplane starts the tone correction at 80 Hz: the flyover's EPNL is
+// then `heron metrics epnl --aeroplane` of its band history, which is the
+// helicopter run's (the records do not depend on the procedure). Observer 2
+// of the small case hears the rotor's 63 Hz band as a tone, corrected from
+// 50 Hz only: its EPNL differs between the two.
+TEST_F(FlyoverCli, AeroplaneEpnlIsHeronMetricsAeroplaneOfTheSameBandHistory) {
+  const std::string run = "run '" + kSmall.string() + "' --harmonics 10 --band-history bands";
+  ASSERT_EQ(Heron(run + "-h.csv --observer 2 --csv heli.csv"), 0) << err_;
+  ASSERT_EQ(Heron(run + "-a.csv --observer 2 --csv plane.csv --aeroplane -o plane.h5"), 0) << err_;
+  EXPECT_EQ(Lines("bands-h.csv"), Lines("bands-a.csv"));
+  const auto field = [&](const std::string& file, std::size_t row, std::size_t column) {
+    std::stringstream line(Lines(file).at(row) + ",");
+    std::vector<std::string> f;
+    for (std::string x; std::getline(line, x, ',');) f.push_back(x);
+    return f.at(column);
+  };
+  const double heli = std::stod(field("heli.csv", 2, 10)), plane = std::stod(field("plane.csv", 2, 10));
+  EXPECT_GT(std::abs(heli - plane), 0.1) << heli << " " << plane;
+  for (const auto& [flag, want] : {std::pair{std::string(" --aeroplane"), plane}, std::pair{std::string(), heli}}) {
+    const std::string command = "cd '" + (dir_ / "work").string() + "' && '" + HERON_EXECUTABLE +
+                                "' metrics epnl bands-a.csv" + flag + " >epnl.csv 2>'" + (dir_ / "stderr").string() +
+                                "'";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    EXPECT_NEAR(std::stod(field("epnl.csv", 1, 1)), want, 6e-4) << flag;
+  }
+}
+
+TEST_F(FlyoverCli, AeroplaneIsRefusedWhereThereIsNoEpnl) {
+  const fs::path configs = fs::path(HERON_SOURCE_DIR) / "configs";
+  EXPECT_EQ(Heron("run '" + (configs / "h34-level-flight.toml").string() + "' --aeroplane -o x.h5"), 2);
+  EXPECT_NE(err_.find("h34-level-flight.toml: --aeroplane: expected a flyover case (with [flight]: EPNL, whose "
+                      "tone correction it starts at 80 Hz), found a case without [flight]"),
+            std::string::npos)
+      << err_;
+  EXPECT_EQ(Heron("run '" + (configs / "heliport-day.toml").string() + "' --aeroplane -o x.h5"), 2);
+  EXPECT_NE(err_.find("heliport-day.toml: --aeroplane: expected a flyover case"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("found an operations file (its day-night metrics have no EPNL)"), std::string::npos) << err_;
+  EXPECT_FALSE(fs::exists(dir_ / "work" / "x.h5"));
+}
+
 TEST_F(FlyoverCli, BandHistoryNeedsObservers) {
   EXPECT_EQ(Heron("run '" + kSmall.string() + "' --band-history bands.csv"), 2);
   EXPECT_NE(err_.find("--band-history: expected --observer"), std::string::npos) << err_;

@@ -195,6 +195,12 @@ void RunFlyover(const Case& rotor_case, const RunOptions& options, std::span<Exp
 // case's [flight].
 void CheckFlyoverOutputs(const Case& rotor_case, bool report);
 
+// --aeroplane (RunOptions::aircraft) starts EPNL's tone correction at 80 Hz,
+// and only a flyover case has EPNL: InputError naming `source` for a case
+// without [flight], or for an operations file (rotor_case null: its
+// day-night metrics have no EPNL).
+void CheckAircraftOption(const RunOptions& options, const std::string& source, const Case* rotor_case);
+
 // CSV, one row per observer:
 //   observer,x_m,y_m,z_m,sel_a_db,sel_z_db,lasmax_db,lafmax_db,t_lasmax_s,duration_10db_s,
 //   epnl_db,pnltm_db,t_pnltm_s,epnl_clipped
