@@ -12,6 +12,8 @@
   frequencies (three significant figures: within 1 %).
 - sel: a constant mean square held for T seconds, SEL = L + 10 lg(T / 1 s)
   (exact but for rounding: 1e-9 dB).
+- epnl: ICAO Doc 9501 Vol I Table 4-4, the integrated method's example
+  (tests/data/etm/), within the table's rounding; closed forms (1e-9).
 """
 
 import math
@@ -20,6 +22,7 @@ import numpy
 import pytest
 
 import heron.metrics as metrics
+from conftest import SOURCE
 
 # IEC 61672-1:2013 Table 3, A-weighting at the exact base-10 mid-band
 # frequencies 1000 * 10^(n/10) Hz, n = -20..13 (10 Hz to 20 kHz).
@@ -158,6 +161,17 @@ def test_epnl_of_the_integrated_method_weighs_records_by_their_durations():
     e = metrics.epnl([70, 90, 100, 90, 70], dt_s=[1, 1, 2, 1, 1])
     assert e["epnl_db"] == pytest.approx(10.0 * math.log10((1e9 + 2e10 + 1e9) / 10.0), abs=1e-9)
     assert (e["first_record"], e["max_record"], e["last_record"]) == (1, 2, 3)
+
+
+def test_epnl_of_the_etm_integrated_example_is_its_epnl_over_records_4_to_28():
+    # ICAO Doc 9501 Vol I Table 4-4 (tests/data/etm/README.md): EPNL 92.619
+    # EPNdB over records 4..28 (counted from 1), PNLTM 97.40; the table's
+    # rounding is the tolerance.
+    table = numpy.loadtxt(SOURCE / "tests/data/etm/table-4-4.csv", delimiter=",", skiprows=1)
+    e = metrics.epnl(table[:, 0], dt_s=table[:, 1])
+    assert e["epnl_db"] == pytest.approx(92.619, abs=5e-4)
+    assert e["pnltm_db"] == pytest.approx(97.40, abs=5e-3)
+    assert (e["first_record"], e["last_record"]) == (3, 27)
 
 
 def test_epnl_band_sharing_adds_the_mean_correction_within_one_second():
