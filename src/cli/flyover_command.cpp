@@ -45,7 +45,7 @@ int RunFlyoverCommand(RunArguments& args, const Case& rotor_case, const std::str
   std::vector<ExposureSink*> sinks;
   for (const auto& sink : owned) sinks.push_back(sink.get());
   // Certification microphones: their EPNL and the flight's level, printed at the end.
-  CertificationSummarySink certification;
+  CertificationSummarySink certification(args.options.aircraft);
   const bool certifying = !args.quiet && HasCertificationMicrophones(rotor_case);
   if (certifying) sinks.push_back(&certification);
   // For tests and scripts: the chunk of the stream (outputs do not depend on it).

@@ -47,9 +47,10 @@ std::string CertificationSummarySink::Report() const {
   for (const CertificationMicrophones& m : sets_) {
     std::snprintf(line, sizeof line,
                   "heron: certification set %s: reference point (%.1f, %.1f) m, %.1f m along the ground track "
-                  "(heading %.1f deg), sidelines %.1f m, microphones %.2f m up\n",
+                  "(heading %.1f deg), sidelines %.1f m, microphones %.2f m up%s\n",
                   m.set.c_str(), m.layout.reference_x, m.layout.reference_y, m.layout.along_track,
-                  m.layout.heading / kRadPerDeg, m.layout.sideline, m.layout.height);
+                  m.layout.heading / kRadPerDeg, m.layout.sideline, m.layout.height,
+                  aircraft_ == Aircraft::kAeroplane ? "; tone correction from 80 Hz (--aeroplane)" : "");
     text += line;
     text += "heron:   microphone   x_m       y_m       EPNL (EPNdB)  PNLTM (TPNdB)  D (dB)  t_PNLTM (s)  clipped\n";
     std::array<double, 3> epnl{};

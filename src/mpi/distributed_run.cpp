@@ -456,7 +456,7 @@ RunResult RunFlyoverOnRanks(MPI_Comm comm, const RunRequest& req, const Case& rc
   result.flyover = true;
   Timings timings;
   FlyoverSummary summary;
-  CertificationSummarySink certification;
+  CertificationSummarySink certification(req.options.aircraft);
   {
     RootOutputs<ExposureSink> outputs;
     result.failure = CaptureFailure([&] {

@@ -104,6 +104,7 @@ TEST_F(CertificationCli, ExampleGivesEveryMicrophoneAnUnclippedEpnlThatItsBandHi
   std::smatch level;
   ASSERT_TRUE(std::regex_search(err_, level, std::regex("certification level ([-0-9.]+) EPNdB"))) << err_;
   EXPECT_NEAR(std::stod(level[1]), (epnl[0] + epnl[1] + epnl[2]) / 3.0, 0.005 + 1e-9);
+  EXPECT_EQ(err_.find("tone correction from"), std::string::npos) << "the helicopter's is not named: " << err_;
 
   // The centre's band records through `heron metrics epnl`.
   const std::string command = "cd '" + dir_.string() + "' && '" + HERON_EXECUTABLE +
@@ -118,6 +119,13 @@ TEST_F(CertificationCli, ExampleGivesEveryMicrophoneAnUnclippedEpnlThatItsBandHi
 
   ASSERT_EQ(Heron("run '" + kExample.string() + "' --csv out.csv -q"), 0) << err_;
   EXPECT_EQ(err_.find("certification"), std::string::npos) << "-q: no summary: " << err_;
+}
+
+// With --aeroplane the summary says which tone correction it used.
+TEST_F(CertificationCli, AeroplaneSummaryNamesItsToneCorrection) {
+  ASSERT_EQ(Heron("run '" + kExample.string() + "' --csv out.csv --aeroplane"), 0) << err_;
+  EXPECT_NE(err_.find("microphones 1.20 m up; tone correction from 80 Hz (--aeroplane)"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("certification level"), std::string::npos) << err_;
 }
 
 TEST_F(CertificationCli, BandSpectrumAtPnltmIsTheBandHistorysRecordAtPnltm) {

@@ -34,6 +34,9 @@ bool HasCertificationMicrophones(const Case& rotor_case);
 // Keeps what the run hands its sinks of every certification set.
 class CertificationSummarySink final : public ExposureSink {
  public:
+  // `aircraft`: the run's tone-correction start band (RunOptions::aircraft),
+  // which the report names when it is the aeroplane's.
+  explicit CertificationSummarySink(Aircraft aircraft = Aircraft::kHelicopter) : aircraft_(aircraft) {}
   void WriteBlock(const ExposureBlock& block) override;
   bool Close(const ConvergenceSummary& /*convergence*/) override { return true; }
   void Finish(const ConvergenceSummary& /*convergence*/) override {}
@@ -42,6 +45,7 @@ class CertificationSummarySink final : public ExposureSink {
   std::string Report() const;
 
  private:
+  Aircraft aircraft_;
   std::vector<CertificationMicrophones> sets_;
 };
 
