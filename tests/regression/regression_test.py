@@ -2,9 +2,13 @@
 
     regression_test.py HERON_EXECUTABLE SOURCE_DIR WORK_DIR [--generate]
 
-Runs `heron run` on every shipped case (configs/*.toml, configs/h151.deck in
-exact, heron1 and heron1 --as-printed, the MPI test cases) and `heron sweep`
-on a list of two cases, with -o, --csv and --report, then `heron export` of
+Runs `heron run` on every shipped snapshot case (configs/*.toml,
+configs/h151.deck in exact, heron1 and heron1 --as-printed, the MPI test
+cases) with -o, --csv and --report, on three small flyovers (the
+certification example, with its bands, broadband and certification set;
+the small flyover map, also with --aeroplane) with -o and --csv (a
+flyover has no report), and `heron sweep` on a list of two cases, then
+`heron export` of
 the source sphere case as an AAM sphere and a NORAH2 hemisphere, and compares against
 tests/data/regression/digests.json:
   - the CSV file and the report (stdout), byte for byte (SHA-256);
@@ -45,6 +49,12 @@ CASES = [
     ("small-grid", "tests/mpi/small-grid.toml", []),
     ("near-far", "tests/mpi/near-far.toml", ["--harmonics", "20"]),
     ("h34-sphere", "configs/h34-sphere.toml", []),
+]
+# Flyovers (no --report): the cheap ones, under a second each.
+FLYOVERS = [
+    ("h34-certification", "configs/h34-certification.toml", []),
+    ("h34-flyover-small", "tests/data/flyover/h34-flyover-small.toml", ["--harmonics", "10"]),
+    ("h34-flyover-small-aeroplane", "tests/data/flyover/h34-flyover-small.toml", ["--harmonics", "10", "--aeroplane"]),
 ]
 
 
@@ -90,14 +100,17 @@ def hdf5_digests(path: pathlib.Path) -> dict:
     return result
 
 
-def run_case(heron, source, work, name, case, extra):
+def run_case(heron, source, work, name, case, extra, report=True):
     h5 = work / f"{name}.h5"
     csv = work / f"{name}.csv"
-    proc = subprocess.run([heron, "run", case, "-o", str(h5), "--csv", str(csv), "--report",
+    proc = subprocess.run([heron, "run", case, "-o", str(h5), "--csv", str(csv), *(["--report"] if report else []),
                            "-q", *extra], capture_output=True, check=False, cwd=source)
     if proc.returncode != 0:
         raise SystemExit(f"{name}: heron run exited {proc.returncode}: {proc.stderr.decode()}")
-    return {"csv": digest(csv.read_bytes()), "report": digest(proc.stdout), "hdf5": hdf5_digests(h5)}
+    result = {"csv": digest(csv.read_bytes()), "hdf5": hdf5_digests(h5)}
+    if report:
+        result["report"] = digest(proc.stdout)
+    return result
 
 
 def sphere_exports(heron, source, work, name):
@@ -145,6 +158,8 @@ def main():
     generate = "--generate" in sys.argv[4:]
     work.mkdir(parents=True, exist_ok=True)
     actual = {name: run_case(heron, source, work, name, case, extra) for name, case, extra in CASES}
+    actual.update({name: run_case(heron, source, work, name, case, extra, report=False)
+                   for name, case, extra in FLYOVERS})
     actual["sweep"] = run_sweep(heron, source, work)
     actual["h34-sphere"]["exports"] = sphere_exports(heron, source, work, "h34-sphere")
     store = source / "tests" / "data" / "regression" / "digests.json"
