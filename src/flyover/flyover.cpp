@@ -612,10 +612,10 @@ void EvaluatePlan(const Case& rc, const RunOptions& options, const RunControl& c
 // (observer-major, S per observer), `band_at_pnltm` the band levels of its
 // PNLTM record (ExposureBlock::band_spl_at_pnltm_db).
 std::vector<Exposure> ChunkExposures(const Case& rc, const ObserverSet& set, bool plain, Aircraft aircraft,
-                                     std::size_t first, const std::vector<LegPlan>& plans, const std::vector<double>& thresholds_ms,
-                                     std::vector<double>& time_above, std::size_t S,
-                                     std::vector<SourceExposure>& by_source, std::vector<double>& band_at_pnltm,
-                                     FlyoverSummary& fs) {
+                                     std::size_t first, const std::vector<LegPlan>& plans,
+                                     const std::vector<double>& thresholds_ms, std::vector<double>& time_above,
+                                     std::size_t S, std::vector<SourceExposure>& by_source,
+                                     std::vector<double>& band_at_pnltm, FlyoverSummary& fs) {
   const auto exposure_start = std::chrono::steady_clock::now();
   const std::size_t J = plans.empty() ? 0 : plans.front().count.size();
   const bool with_broadband =

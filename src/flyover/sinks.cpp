@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "output/csv/file.hpp"
@@ -406,9 +407,10 @@ void FlyoverHdf5Sink::CreateMetrics(State& s) {
   for (std::size_t d : s.shape.Dimensions()) dims.push_back(d);
   std::vector<Metric> all(std::begin(kMetrics), std::end(kMetrics));
   all.insert(all.end(), std::begin(kCertificationMetrics), std::end(kCertificationMetrics));
-  if (s.options.aircraft == Aircraft::kAeroplane)
-    all[std::size(kMetrics)].long_name =
-        "effective perceived noise level EPNL of the 0.5 s band records (aeroplane tone correction, from 80 Hz)";
+  for (Metric& m : all)
+    if (s.options.aircraft == Aircraft::kAeroplane && std::string_view(m.name) == "epnl")
+      m.long_name = "effective perceived noise level EPNL of the 0.5 s band records (aeroplane tone correction, from "
+                    "80 Hz)";
   all.push_back({"epnl_clipped", "1",
                  "1 when EPNL's 10 dB-down window reaches the history's first or last 0.5 s record (EPNL may be "
                  "low), else 0",
